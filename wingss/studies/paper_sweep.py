@@ -183,7 +183,7 @@ def _sweep(base: np.ndarray, F: np.ndarray, engine_mass: Any, xi: Any, omega: An
                 f"Parameter engine_mass row {c} gives {int(n_modes[c])} node(s) with mass, "
                 f"too few for anchor_modes {anchor_modes!r}")
         wi, wj = w[:, i - 1], w[:, j - 1]
-        same = np.flatnonzero((i == j) | np.isclose(wi, wj, rtol=1e-12, atol=0))
+        same = np.flatnonzero((i == j) | (np.abs(wi - wj) <= 1e-12 * np.abs(wj)))
         if same.size:
             raise WingssValueError(
                 f"Parameter anchor_modes is {anchor_modes!r} but should name two distinct "
@@ -197,8 +197,12 @@ def _sweep(base: np.ndarray, F: np.ndarray, engine_mass: Any, xi: Any, omega: An
     r = np.broadcast_to(forcing, (n_cfg,))[:, None] / w
     # a massless node's "mode" (ω = inf) has no response factor: NaN in the table
     real = np.isfinite(w)
-    Rd, phi = np.full(w.shape, np.nan), np.full(w.shape, np.nan)
-    Rd[real], phi[real] = response_factor_closed_form(r[real], alpha_over_omega=(alpha / w)[real])
+    if np.all(real):
+        Rd, phi = response_factor_closed_form(r, alpha_over_omega=alpha / w)
+    else:
+        Rd, phi = np.full(w.shape, np.nan), np.full(w.shape, np.nan)
+        Rd[real], phi[real] = response_factor_closed_form(r[real],
+                                                          alpha_over_omega=(alpha / w)[real])
 
     pandas = _pandas()
     nodes = range(1, N + 1)
@@ -226,6 +230,8 @@ def _stacked_frequencies(F: np.ndarray, masses: np.ndarray) -> np.ndarray:
     absent."""
     s = np.sqrt(masses)
     mu = np.linalg.eigvalsh(s[:, :, None] * F[None, :, :] * s[:, None, :])[:, ::-1]
+    if np.all(masses > 0.0):
+        return 1.0 / np.sqrt(mu)
     n_modes = np.sum(masses > 0.0, axis=1)
     present = np.arange(masses.shape[1])[None, :] < n_modes[:, None]
     with np.errstate(divide="ignore", invalid="ignore"):
