@@ -13,8 +13,10 @@ and peers (python-control, scipy, OpenSeesPy) — and a reference result. :func:
    in an order rotated by one each round (so no method always runs first or after the
    same neighbour); a quick call is repeated inside its timing so that each timing lasts
    at least ``min_time`` (timeit-style: the mean of the repeats, garbage collection off
-   during the timing); a slow method (a warm-up over ``budget / rounds``) is timed in
-   fewer rounds (at least 3), its rounds spread over the whole run;
+   during the timing; the repeats are set from a second, warm call when the first took
+   under 10·``min_time``, since a first call may pay for imports and caches); a slow
+   method (a warm-up over ``budget / rounds``) is timed in fewer rounds (at least 3),
+   its rounds spread over the whole run;
 3. reports per method the median time and, for its ratio to the floor, the median of
    the per-round ratios (each ratio between timings of the same round) with their
    interquartile range and min–max.
@@ -240,6 +242,10 @@ def compare(bench: Benchmark, case: str, methods: list[Method], reference: Any,
                                     "methods": list(rows.values()), "timed": False})
                 bench.write()
         del result
+        if warm[m.name] < 10 * args.min_time:  # the first call may import or cache:
+            t0 = time.perf_counter()           # time a warm one for the repeats
+            m.fn()
+            warm[m.name] = time.perf_counter() - t0
     rounds = max(args.rounds, 1)
     # repeats so that one timing lasts >= min_time; rounds within the time budget
     reps = {m.name: max(1, int(np.ceil(args.min_time / max(warm[m.name], 1e-9))))

@@ -17,7 +17,7 @@ import pytest
 
 from wingss.cli import main
 from wingss.io import output
-from wingss.io.output import OutputBusyError, atomic_files, atomic_folder
+from wingss.io.output import OutputBusyError, atomic_files, atomic_folder, output_lock, recover
 
 #: a minimal writer of a "report" folder through atomic_folder (a real report takes 12 s)
 SCRIPT = """
@@ -30,6 +30,24 @@ with atomic_folder(Path(sys.argv[1]), sys.argv[2] == "1") as tmp:
     (tmp / "figures" / "a.png").write_bytes(b"x" * 1000)
 """
 #: recovery only: what the next run does first
+#: a writer of a set of two files through atomic_files
+FILES = """
+import sys
+from pathlib import Path
+from wingss.io.output import atomic_files
+with atomic_files(Path(sys.argv[1]), ["a.csv", "b.png"], sys.argv[2] == "1") as tmps:
+    for tmp in tmps:
+        tmp.write_text(sys.argv[3])
+"""
+#: recovery of a folder of files only: what the next run does first
+RECOVER_FILES = """
+import sys
+from pathlib import Path
+from wingss.io.output import output_lock, recover_files
+d = Path(sys.argv[1])
+with output_lock(d / ".wingss.lock", d):
+    recover_files(d)
+"""
 RECOVER = """
 import sys
 from pathlib import Path
@@ -181,6 +199,51 @@ def test_force_refused_upfront_when_the_old_report_is_not_removable(tmp_path, mo
     assert (R / "figures").is_dir() and hidden(tmp_path, "R") == []
 
 
+def files(folder, force, text, step=None):
+    argv = [sys.executable, "-c", FILES, str(folder), "1" if force else "0", text]
+    if step is None:
+        return subprocess.run(argv, env=ENV, capture_output=True, text=True, timeout=120)
+    return start(argv, step)
+
+
+def contents(folder):
+    return {p.name: p.read_text() for p in folder.iterdir() if not p.name.startswith(".")}
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT, signal.SIGTERM],
+                         ids=["SIGKILL", "SIGINT", "SIGTERM"])
+@pytest.mark.parametrize("step, after", [("locked", "old"), ("written", "old"),
+                                         ("committed", "new"), ("moved-first", "new")])
+def test_file_set_killed_at_every_step_is_old_or_new_whole(tmp_path, step, after, sig):
+    """Killed before the commit: the old set; after it: the new set, completed by the run
+    itself (SIGINT, SIGTERM) or by the next run in the folder (SIGKILL)."""
+    assert files(tmp_path, False, "old").returncode == 0
+    kill(files(tmp_path, True, "new", step=step), sig)
+    if sig == signal.SIGKILL and step in ("committed", "moved-first"):
+        assert any(p.name.startswith(".wingss.commit-") for p in tmp_path.iterdir())
+        if step == "moved-first":  # the moment a reader sees a mixed set: one new file
+            assert sorted(contents(tmp_path).values()) == ["new", "old"]
+    rec = subprocess.run([sys.executable, "-c", RECOVER_FILES, str(tmp_path)], env=ENV,
+                         capture_output=True, text=True, timeout=120)
+    assert rec.returncode == 0, rec.stderr
+    assert contents(tmp_path) == {"a.csv": after, "b.png": after}
+    for name in ("a.csv", "b.png"):
+        with output_lock(tmp_path / ".wingss.lock", tmp_path):
+            recover(tmp_path / name)
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+
+
+def test_journal_cannot_move_files_outside_the_folder(tmp_path):
+    """A planted journal naming paths is ignored: nothing is written outside the folder."""
+    d = tmp_path / "out"
+    d.mkdir()
+    (tmp_path / ".x.tmp-12345").write_text("outside")
+    (d / ".wingss.commit-12345").write_text('{"force": true, "names": ["../x", "/etc/y"]}')
+    output.recover_files(d)
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".x.tmp-12345", "out"]
+    assert list(d.iterdir()) == []
+
+
 # ------------------------------------------------------------------ the command line
 
 
@@ -203,6 +266,31 @@ def test_interrupted_cli_prints_one_line_and_writes_nothing(tmp_path, sig, code)
     assert err.startswith("wingss: interrupted" if code == 130 else "wingss: terminated")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bode_v4.png"]  # old, untouched
     assert (tmp_path / "bode_v4.png").read_bytes() == b"old"
+
+
+def test_the_command_line_module_loads_no_numpy_before_main():
+    """Ctrl-C before main() runs is Python's (a traceback): that window is the import of
+    wingss.cli, which holds only the standard library and wingss._errors."""
+    code = ("import sys, wingss.cli; "
+            "print(sorted(m for m in sys.modules if m.startswith(('wingss', 'numpy'))))")
+    out = subprocess.run([sys.executable, "-c", code], env=ENV, capture_output=True,
+                         text=True, timeout=60)
+    assert out.stdout.strip() == "['wingss', 'wingss._errors', 'wingss.cli']", out
+
+
+def test_ctrl_c_while_main_imports_wingss_is_one_line(monkeypatch, capsys):
+    import builtins
+
+    real = builtins.__import__
+
+    def interrupted(name, *args, **kwargs):
+        if name == "commands" or name.endswith(".commands"):
+            raise KeyboardInterrupt
+        return real(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", interrupted)
+    assert main(["modes"]) == 130
+    assert capsys.readouterr().err == "wingss: interrupted\n"
 
 
 def test_interrupted_report_prints_one_line(tmp_path):

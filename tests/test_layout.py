@@ -17,6 +17,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "wingss"
 
 #: DESIGN.md's layers, bottom up: the first prefix that matches a module names its layer
 LAYERS: list[tuple[str, int]] = [
+    ("wingss._errors", 1),
     ("wingss._validate", 1),
     ("wingss._limits", 1),
     ("wingss.structure", 2),

@@ -15,11 +15,11 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
-from ._limits import WingssLimitError as WingssLimitError
-from ._validate import WingssError as WingssError
-from ._validate import WingssTypeError as WingssTypeError
-from ._validate import WingssValueError as WingssValueError
-from ._validate import WingssWarning as WingssWarning
+from ._errors import WingssError as WingssError
+from ._errors import WingssLimitError as WingssLimitError
+from ._errors import WingssTypeError as WingssTypeError
+from ._errors import WingssValueError as WingssValueError
+from ._errors import WingssWarning as WingssWarning
 
 __version__ = "0.1.0"
 

@@ -29,7 +29,7 @@ import os
 from collections.abc import Callable
 from typing import Any, TypeVar
 
-from ._validate import WingssValueError
+from ._errors import WingssLimitError, WingssValueError
 
 __all__ = [
     "WingssLimitError",
@@ -58,10 +58,6 @@ __all__ = [
     "check_frequency_count",
     "check_sample_count",
 ]
-
-
-class WingssLimitError(WingssValueError, MemoryError):
-    """A size needs more memory or time than this machine's limit (also a MemoryError)."""
 
 
 #: the share of the available memory one wingss call may plan to use

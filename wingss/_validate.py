@@ -14,6 +14,8 @@ from typing import Any
 
 import numpy as np
 
+from ._errors import WingssError, WingssTypeError, WingssValueError, WingssWarning
+
 __all__ = [
     "WingssError",
     "WingssValueError",
@@ -29,22 +31,6 @@ __all__ = [
     "MAGNITUDE_RANGE",
     "WING_MAGNITUDES",
 ]
-
-
-class WingssError(Exception):
-    """Base class of every error raised by wingss on bad input."""
-
-
-class WingssValueError(WingssError, ValueError):
-    """A value has the right type but is out of the allowed range."""
-
-
-class WingssTypeError(WingssError, TypeError):
-    """A value has a type that wingss cannot use."""
-
-
-class WingssWarning(UserWarning):
-    """A result is computed but may not be what the user wants (e.g. round-off)."""
 
 
 #: the magnitudes a wing's own quantities may have (length, EI, mass per length, in any

@@ -18,13 +18,12 @@ and exits with status 2; Ctrl-C (or SIGTERM) one line and status 130 (143).
 
 from __future__ import annotations
 
+import argparse
 import signal
 import sys
 from collections.abc import Sequence
 
-from .._validate import WingssError
-from .commands import COMMANDS
-from .parser import UsageError, build_parser
+from .._errors import WingssError
 
 __all__ = ["main", "build_parser"]
 
@@ -41,23 +40,27 @@ def _on_sigterm(signum: int, frame: object) -> None:
     raise _Terminated
 
 
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``wingss`` (:func:`wingss.cli.parser.build_parser`)."""
+    from .parser import build_parser as build
+
+    return build()
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``wingss``; returns the exit status (0; 2 on bad input; 130 on
-    Ctrl-C, 143 on SIGTERM, each after one line on stderr and no partial output)."""
-    parser = build_parser()
+    Ctrl-C, 143 on SIGTERM, each after one line on stderr and no partial output).
+
+    This module imports only the standard library and :mod:`wingss._errors`; the rest
+    of wingss (numpy first) is imported in here, so that Ctrl-C at any moment after
+    the interpreter has started gives one line, not a traceback.
+    """
     try:
         previous = signal.signal(signal.SIGTERM, _on_sigterm)
     except ValueError:  # not the main thread: leave signals alone
         previous = None
     try:
-        args = parser.parse_args(argv)
-        if args.command is None:
-            parser.print_help()
-            return 0
-        return COMMANDS[args.command](args)
-    except UsageError as exc:
-        sys.stderr.write(_one_line(str(exc)) + "\n")
-        return 2
+        return _run(argv)
     except SystemExit as exc:  # --help
         return int(exc.code or 0)
     except (WingssError, OSError) as exc:
@@ -75,3 +78,21 @@ def main(argv: Sequence[str] | None = None) -> int:
     finally:
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)
+
+
+def _run(argv: Sequence[str] | None) -> int:
+    """Parse and run one command (imports the commands on the way)."""
+    from .parser import UsageError
+
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except UsageError as exc:
+        sys.stderr.write(_one_line(str(exc)) + "\n")
+        return 2
+    if args.command is None:
+        parser.print_help()
+        return 0
+    from .commands import COMMANDS  # numpy and the rest of wingss
+
+    return int(COMMANDS[args.command](args))

@@ -28,15 +28,17 @@ The protocol, for a target folder ``R`` in ``P``:
    a removal that fails is an error (exit 2) naming the folder left.
 
 Files (:func:`atomic_files`) follow the same steps with the lock ``D/.wingss.lock`` in
-their folder ``D``: each file ``f`` is written as ``D/.f.tmp-<pid>``, and only when all
-are complete is each moved into place, by ``os.link`` without ``force`` (atomic, refuses
-an existing file) or ``os.replace`` with it. Each file is always whole: the old one or
-the new one.
+their folder ``D``: each file ``f`` is written as ``D/.f.tmp-<pid>``; when all are
+complete the run commits by writing the journal ``D/.wingss.commit-<pid>``, then moves
+each into place, by ``os.link`` without ``force`` (atomic, refuses an existing file) or
+``os.replace`` with it, and removes the journal. A run killed after its commit is
+completed by the next run in ``D`` (:func:`recover_files`), one killed before leaves
+the old files: the set is the old one or the new one, each file whole.
 
 For tests, the environment variable ``WINGSS_PAUSE_AT`` set to a step name ("locked",
-"written", "moved-old", "replaced") makes the run write ``wingss: paused at <step>`` on
-stderr and wait there for a line on stdin, so that a test can kill it (or change the
-folder) at that moment.
+"written", "moved-old", "replaced"; for files "committed", "moved-first") makes the
+run write ``wingss: paused at <step>`` on stderr and wait there for a line on stdin,
+so that a test can kill it (or change the folder) at that moment.
 """
 
 from __future__ import annotations
@@ -44,6 +46,7 @@ from __future__ import annotations
 import contextlib
 import errno
 import fcntl
+import json
 import os
 import shutil
 import sys
@@ -53,7 +56,7 @@ from pathlib import Path
 from .._validate import WingssValueError
 
 __all__ = ["OutputBusyError", "atomic_folder", "atomic_files", "output_lock", "recover",
-           "PAUSE_VARIABLE"]
+           "recover_files", "PAUSE_VARIABLE"]
 
 #: the environment variable that pauses a run at a named step (tests only)
 PAUSE_VARIABLE = "WINGSS_PAUSE_AT"
@@ -239,14 +242,14 @@ def _check_target(target: Path, force: bool) -> None:
 @contextlib.contextmanager
 def atomic_files(folder: Path | str, names: Sequence[str], force: bool = False
                  ) -> Iterator[list[Path]]:
-    """Write files atomically: yield temporary paths, move them to ``folder/name`` on success.
+    """Write a set of files atomically: yield temporary paths, move them all into place.
 
     Parameters
     ----------
     folder : path
         The folder of the files (created).
     names : sequence of str
-        The file names.
+        The file names (plain names, no folders).
     force : bool
         Overwrite existing files.
 
@@ -260,7 +263,16 @@ def atomic_files(folder: Path | str, names: Sequence[str], force: bool = False
     ------
     WingssValueError
         If ``folder`` is not a folder, a file exists without ``force`` (checked first and
-        again at the move), or another run writes into ``folder``.
+        again before the move), or another run writes into ``folder``.
+
+    Notes
+    -----
+    Once every file is written, the run commits: it writes the journal
+    ``folder/.wingss.commit-<pid>`` (the names; written whole by a rename), then moves
+    the files into place and removes the journal. Interrupted before the commit, no
+    new file is in place (the old set is intact); after it, the set is completed — by
+    the run itself on Ctrl-C or SIGTERM, by the next run in ``folder`` after SIGKILL
+    (:func:`recover_files`). So the files are the old set or the new set, whole.
     """
     folder = Path(folder)
     if folder.exists() and not folder.is_dir():
@@ -269,33 +281,97 @@ def atomic_files(folder: Path | str, names: Sequence[str], force: bool = False
     targets = [folder / n for n in names]
     with output_lock(folder / ".wingss.lock", folder):
         _pause("locked")
+        recover_files(folder)
         for t in targets:
             recover(t)
             if os.path.lexists(t) and not force:
                 raise WingssValueError(f"{t}: exists; use --force to overwrite")
-        tmps = [folder / f".{n}.tmp-{os.getpid()}" for n in names]
+        pid = os.getpid()
+        tmps = [folder / f".{n}.tmp-{pid}" for n in names]
+        journal = folder / f"{_JOURNAL}{pid}"
         try:
             yield tmps
             _pause("written")
-            for tmp, t in zip(tmps, targets, strict=True):
-                _move_file(tmp, t, force)
+            for t in targets:
+                if not force and os.path.lexists(t):
+                    raise WingssValueError(f"{t}: appeared during the run; use --force to "
+                                           "overwrite")
+            _write_journal(journal, names, force)
+            _pause("committed")
+            kept = _roll_forward(folder, list(names), pid, force, pause=True)
+            journal.unlink()
+            if kept:
+                raise WingssValueError(f"{folder / kept[0]}: appeared during the run; use "
+                                       "--force to overwrite")
         finally:
+            if journal.exists():  # interrupted after the commit: complete the set
+                _roll_forward(folder, list(names), pid, force)
+                journal.unlink()
             for tmp in tmps:
                 tmp.unlink(missing_ok=True)
 
 
-def _move_file(tmp: Path, target: Path, force: bool) -> None:
-    if force:
-        os.replace(tmp, target)
-        return
-    try:
-        os.link(tmp, target)  # atomic and never over an existing file
-    except FileExistsError:
-        raise WingssValueError(f"{target}: appeared during the run; use --force to "
-                               "overwrite") from None
-    except OSError:  # no hard links on this file system
-        if os.path.lexists(target):
-            raise WingssValueError(f"{target}: appeared during the run; use --force to "
-                                   "overwrite") from None
-        os.replace(tmp, target)
-    tmp.unlink(missing_ok=True)
+#: the name of a commit journal of :func:`atomic_files` (followed by the pid)
+_JOURNAL = ".wingss.commit-"
+
+
+def _write_journal(journal: Path, names: Sequence[str], force: bool) -> None:
+    part = journal.with_name(journal.name + ".part")
+    part.write_text(json.dumps({"force": bool(force), "names": list(names)}))
+    os.replace(part, journal)
+
+
+def _roll_forward(folder: Path, names: list[str], pid: int, force: bool,
+                  pause: bool = False) -> list[str]:
+    """Move ``.name.tmp-<pid>`` to ``name`` for every name whose temporary exists; without
+    ``force`` an existing file is kept (and ours dropped). Returns the names kept."""
+    kept = []
+    for i, name in enumerate(names):
+        tmp, target = folder / f".{name}.tmp-{pid}", folder / name
+        if not tmp.exists():
+            continue
+        if force:
+            os.replace(tmp, target)
+        else:
+            try:
+                os.link(tmp, target)  # atomic and never over an existing file
+            except FileExistsError:
+                kept.append(name)
+            except OSError:  # no hard links on this file system
+                if os.path.lexists(target):
+                    kept.append(name)
+                else:
+                    os.replace(tmp, target)
+            tmp.unlink(missing_ok=True)
+        if pause and i == 0:
+            _pause("moved-first")
+    return kept
+
+
+def recover_files(folder: Path) -> list[Path]:
+    """Complete the file sets of runs killed after their commit; call it under the lock.
+
+    Every journal ``.wingss.commit-<pid>`` in ``folder`` is of a dead run (the lock is
+    held): its files are moved into place (:func:`atomic_files`) and it is removed;
+    a half-written journal (``….part``) is removed. Names that are not plain file names
+    are ignored (a journal cannot make wingss write outside ``folder``).
+
+    Returns
+    -------
+    list of pathlib.Path
+        The journals handled.
+    """
+    done = []
+    for path in sorted(folder.glob(_JOURNAL + "*")):
+        pid = path.name[len(_JOURNAL):]
+        if pid.isdigit():
+            try:
+                entry = json.loads(path.read_text())
+                names = [n for n in entry["names"] if isinstance(n, str)
+                         and n not in ("", ".", "..") and Path(n).name == n]
+                _roll_forward(folder, names, int(pid), bool(entry["force"]))
+            except (OSError, ValueError, KeyError, TypeError):
+                pass  # unreadable: its temporaries are removed as leftovers
+        path.unlink(missing_ok=True)
+        done.append(path)
+    return done
