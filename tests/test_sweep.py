@@ -311,6 +311,26 @@ def test_batched_equals_the_public_api_loop(damping):
         assert table.loc[c, [f"omega{i}" for i in range(k + 1, 5)]].isna().all()
 
 
+def test_stacks_solved_in_chunks_give_every_row():
+    """More configurations than one stacked eigensolve holds: rows from each chunk (and
+    the first and last) equal the public API loop."""
+    module = importlib.import_module("wingss.studies.paper_sweep")
+
+    per_chunk = module._CHUNK // (8 * 4**2)
+    n = 2 * per_chunk + 17
+    rng = np.random.default_rng(11)
+    engine_mass = rng.uniform(0.0, 1.5, (n, 4))
+    xi = rng.uniform(0.0, 0.2, n)
+    table = paper_sweep(engine_mass, xi=xi, omega=9.0)
+    rows = [0, per_chunk - 1, per_chunk, 2 * per_chunk, n - 1]
+    for c, (omega, rd) in zip(rows, _loop(engine_mass[rows], xi[rows], 9.0, "rayleigh"),
+                              strict=True):
+        assert_allclose(table.loc[c, [f"omega{i}" for i in range(1, 5)]].to_numpy(float),
+                        omega, rtol=1e-10, atol=0)
+        assert_allclose(table.loc[c, [f"Rd{i}" for i in range(1, 5)]].to_numpy(float),
+                        rd, rtol=1e-10, atol=0)
+
+
 def test_paper_layout_gives_the_printed_frequencies():
     table = paper_sweep(PAPER_ENGINES, xi=0.02, omega=1.0)
     assert_allclose(table.loc[0, ["omega1", "omega2", "omega3", "omega4"]].to_numpy(float),

@@ -45,6 +45,9 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["lumped_sweep", "paper_sweep", "nodal_engine_mass"]
 
+#: bytes of matrices per stacked eigensolve
+_CHUNK = 4_000_000
+
 
 def _lumped_masses(model: BeamModel) -> np.ndarray:
     """The translational masses of a lumped model (diagonal M, massless rotations), (N,)."""
@@ -210,9 +213,13 @@ def _sweep(base: np.ndarray, F: np.ndarray, engine_mass: Any, xi: Any, omega: An
         ["xi"], np.broadcast_to(ratios, (n_cfg,))[:, None])
     names = ([f"engine_mass{k}" for k in nodes] + xi_cols[0] + ["omega"]
              + [f"{q}{k}" for q in ("omega", "Rd", "phi_deg") for k in nodes])
-    # one float block (a DataFrame of one 2-D array: no per-column construction)
-    table = np.hstack([added, xi_cols[1], np.broadcast_to(forcing, (n_cfg,))[:, None], w, Rd,
-                       phi])
+    # one float block, column-major as pandas keeps it (taken without a copy)
+    parts = [added, xi_cols[1], np.broadcast_to(forcing, (n_cfg,))[:, None], w, Rd, phi]
+    table = np.empty((len(names), n_cfg)).T
+    col = 0
+    for part in parts:
+        table[:, col:col + part.shape[1]] = part
+        col += part.shape[1]
     return pandas.DataFrame(table, columns=names, copy=False)
 
 
@@ -229,7 +236,12 @@ def _stacked_frequencies(F: np.ndarray, masses: np.ndarray) -> np.ndarray:
     """Natural frequencies (n_cfg, N) of K̂ = F⁻¹ with diagonal masses (n_cfg, N); NaN if
     absent."""
     s = np.sqrt(masses)
-    mu = np.linalg.eigvalsh(s[:, :, None] * F[None, :, :] * s[:, None, :])[:, ::-1]
+    mu = np.empty(masses.shape)
+    step = max(1, _CHUNK // (8 * masses.shape[1] ** 2))
+    for lo in range(0, len(s), step):  # stacks of ~4 MB: in cache, no fresh pages
+        c = s[lo:lo + step]
+        mu[lo:lo + step] = np.linalg.eigvalsh(c[:, :, None] * F[None, :, :] * c[:, None, :])
+    mu = mu[:, ::-1]
     if np.all(masses > 0.0):
         return 1.0 / np.sqrt(mu)
     n_modes = np.sum(masses > 0.0, axis=1)
