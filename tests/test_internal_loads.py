@@ -7,7 +7,7 @@ its assembled mass matrix and rigid-body vectors (root), the direct second-order
 all-modes answer of each estimate (convergence in the number of modes kept).
 """
 
-import time
+import tracemalloc
 
 import control as ct
 import numpy as np
@@ -257,9 +257,13 @@ def test_section_names_and_contributions():
 
 def test_only_the_rows_asked_for_are_built():
     model = wingss.discretize(wingss.Wing(1.0, 1.0, 1.0), 1000)
-    start = time.perf_counter()
-    out = output_map(model, ["Mb500", "V1000_md"])
-    assert time.perf_counter() - start < 0.5
+    tracemalloc.start()
+    try:
+        out = output_map(model, ["Mb500", "V1000_md"])
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 4 * 2**20, peak  # no dense (n_dof, n_dof) work: that alone is 32 MiB
     assert out.a.shape == (1, model.n_dof) and out.W.shape == (1, model.n_dof)
     assert np.count_nonzero(out.W) <= 4  # the end force of one element: local
 

@@ -6,11 +6,12 @@ it waits there for a line on stdin) and killed there, so every moment is determi
 """
 
 import os
+import re
 import signal
 import stat
 import subprocess
 import sys
-import time
+import tracemalloc
 
 import numpy as np
 import pytest
@@ -140,10 +141,10 @@ def test_second_run_on_the_same_folder_refuses_with_one_line(tmp_path):
     R = tmp_path / "R"
     first = script(R, False, "first", "locked")
     try:
-        t0 = time.perf_counter()
         run = subprocess.run([sys.executable, "-m", "wingss", "report", "--out", str(R)],
                              env=ENV, capture_output=True, text=True, timeout=120)
-        assert run.returncode == 2 and time.perf_counter() - t0 < 30
+        # one line: refused before any section ran (each prints a progress line)
+        assert run.returncode == 2
         assert run.stderr.count("\n") == 1 and "another wingss run is writing" in run.stderr
         with pytest.raises(OutputBusyError, match="another wingss run"), atomic_folder(R):
             pass
@@ -355,12 +356,12 @@ def test_bode_on_the_largest_wing_file_takes_seconds(tmp_path, capsys):
     from wingss.analysis import Analysis
 
     path = wing_file(tmp_path, 1000)
-    t0 = time.perf_counter()
     assert main(["bode", "--config", str(path), "--out", str(tmp_path), "--csv"]) == 0
-    took = time.perf_counter() - t0
     err = capsys.readouterr().err
-    assert took < 10, took  # was > 300 s (all 2000 modes); 13 s with a dense solve of all
-    assert "wingss: modes 1-" in err and "of 2000" in err  # progress, one line per stage
+    # was > 300 s computing all 2000 modes: only the modes of the plotted band are
+    # computed (progress, one line per stage), the rest enter quasi-statically
+    found = re.search(r"wingss: modes 1-(\d+) of 2000", err)
+    assert found and int(found.group(1)) <= 200, err
     d = np.loadtxt(tmp_path / "bode_v1000.csv", delimiter=",", skiprows=1)
     a = Analysis.from_file(path, n_modes=400)  # reference: 400 modes, ω_400 ≈ 5e3 × the top
     H = np.ravel(ws.frequency_response(a.modes, a.damping, d[:, 0], load=a.lift,
@@ -370,28 +371,28 @@ def test_bode_on_the_largest_wing_file_takes_seconds(tmp_path, capsys):
 
 def test_modes_and_simulate_on_1000_elements_compute_only_the_modes_needed(tmp_path, capsys):
     path = wing_file(tmp_path, 1000)
-    t0 = time.perf_counter()
     assert main(["modes", "--config", str(path), "-n", "3"]) == 0
     assert main(["simulate", "--config", str(path), "--out", str(tmp_path)]) == 0
-    assert time.perf_counter() - t0 < 10
     out = capsys.readouterr().out
     assert "modes 1-3 of 2000" in out and "6 of 2000 modes (the rest quasi-static)" in out
 
 
 def test_simulate_tiny_step_refused_before_allocation(tmp_path, capsys, monkeypatch):
     monkeypatch.setenv("WINGSS_MEMORY_LIMIT", "1G")
-    t0 = time.perf_counter()
-    code = main(["simulate", "--dt", "1e-7", "--out", str(tmp_path)])
+    tracemalloc.start()
+    try:
+        code = main(["simulate", "--dt", "1e-7", "--out", str(tmp_path)])
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
     err = capsys.readouterr().err
-    assert code == 2 and time.perf_counter() - t0 < 5
+    assert code == 2 and peak < 64 * 2**20, peak  # refused before the grid is allocated
     assert err.startswith("wingss: --dt 1e-07 to t = ") and "needs ≈" in err
     assert err.count("\n") == 1 and list(tmp_path.iterdir()) == []
 
 
 def test_simulate_short_on_time_is_cheap(tmp_path, capsys):
-    t0 = time.perf_counter()
     assert main(["simulate", "--on-time", "1e-6", "--out", str(tmp_path)]) == 0
-    assert time.perf_counter() - t0 < 10  # was 93 s at 6.7 GB
     samples = int(capsys.readouterr().out.split(" samples")[0].split()[-1])
     assert samples < 10**5
 

@@ -7,7 +7,7 @@ value, the estimate and how to go on, in well under a second.
 
 from __future__ import annotations
 
-import time
+import tracemalloc
 
 import numpy as np
 import pytest
@@ -38,11 +38,16 @@ def small(wing):
 
 
 def quick(func, *args, **kwargs):
-    """Run ``func`` expecting a WingssLimitError within 2 s; return the error."""
-    start = time.perf_counter()
-    with pytest.raises(WingssLimitError) as info:
-        func(*args, **kwargs)
-    assert time.perf_counter() - start < 2.0
+    """Run ``func`` expecting a WingssLimitError raised before any large allocation (the
+    peak of the memory traced meanwhile stays under 64 MiB); return the error."""
+    tracemalloc.start()
+    try:
+        with pytest.raises(WingssLimitError) as info:
+            func(*args, **kwargs)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 64 * 2**20, f"{peak / 2**20:.0f} MiB allocated before the refusal"
     assert isinstance(info.value, (WingssValueError, MemoryError, WingssError))
     return info.value
 
@@ -140,6 +145,14 @@ def test_simulate_grid(small, kwargs, match, monkeypatch):
     t_end = kwargs.pop("t_end")
     err = quick(wingss.simulate_lift, sys, 3.0, 1.0, t_end, **kwargs)
     assert err.args and __import__("re").search(match, str(err)), str(err)
+
+
+def test_analysis_time_grid_checked_before_allocation():
+    from wingss.analysis.results import time_grid
+
+    err = quick(time_grid, 1.0, 10.0, dt=1e-12)
+    assert "dt = 1e-12 (a grid of 1e+13 samples over t_end = 10) needs ≈" in str(err)
+    assert len(time_grid(1.0, 10.0, dt=1e-3)) == 10_001
 
 
 def test_sweep_points():

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._limits import check_sample_count
 from .._validate import WingssValueError, finite_array, mode_index, one_of, positive
 from .._validate import _show as show
 from ..dynamics.grids import frequency_grid
@@ -207,6 +208,8 @@ def time_grid(fastest: float, t_end: float, dt: float | None = None,
     WingssValueError
         If ``dt`` or ``t_end`` is not positive, or the default grid needs more than
         ``max_samples`` samples (the message says what to give instead).
+    WingssLimitError
+        If the grid of a given ``dt`` alone needs more memory than the limit.
     """
     end = positive("t_end", t_end)
     if dt is None:
@@ -219,6 +222,8 @@ def time_grid(fastest: float, t_end: float, dt: float | None = None,
                 "shorter t_end")
     else:
         step = positive("dt", dt)
+        check_sample_count("dt", end / step, 1, subject=f"Parameter dt = {step:.3g} (a "
+                           f"grid of {end / step:.0e} samples over t_end = {end:.4g})")
     t = np.linspace(0.0, end, int(np.ceil(end / step * (1 - 1e-12))) + 1)
     if t_on is not None and 0.0 < t_on < end:
         t = np.union1d(t, [float(t_on)])
