@@ -83,6 +83,41 @@ def test_aero_units_converted_and_defaults():
     assert cfg.aero.strip.density == 1.225 and cfg.aero.strip.lift_slope == 2 * math.pi
 
 
+def with_engines(**aero):
+    doc = goland_doc(**aero)
+    doc["engines"] = [{"x": "10 ft", "mass": "300 kg", "offset": "-1 ft"},
+                      {"x": "16 ft", "mass": "200 kg"}]
+    return doc
+
+
+def test_engine_lift_slopes_from_the_file_reach_the_air_loads():
+    cfg = parse_wing_config(with_engines(engine_lift_slope=["2 m^2", f"{1 / FT**2!r} ft^2"]))
+    assert_allclose(cfg.aero.strip.engine_lift_slope, (2.0, 1.0), rtol=1e-9)
+    bare = parse_wing_config(with_engines())
+    assert bare.aero.strip.engine_lift_slope is None
+    # the nacelle lift enters the aerodynamic stiffness at U: the state matrices differ
+    # by exactly the engines' quasi-steady terms, as through the API
+    md = wingss.modes(wingss.discretize(cfg.wing, 20), n=6)
+    api = wingss.StripAero(chord=6 * FT, elastic_axis=0.33, density=1.225,
+                           engine_lift_slope=(2.0, 1.0))
+    A_file = np.asarray(wingss.aeroelastic_ss(md, None, cfg.aero.strip, 100.0).A)
+    A_api = np.asarray(wingss.aeroelastic_ss(md, None, api, 100.0).A)
+    A_bare = np.asarray(wingss.aeroelastic_ss(md, None, bare.aero.strip, 100.0).A)
+    assert_allclose(A_file, A_api, rtol=1e-9, atol=1e-12 * np.abs(A_api).max())
+    assert np.abs(A_file - A_bare).max() > 1e-6 * np.abs(A_bare).max()
+
+
+@pytest.mark.parametrize("slopes,key,match", [
+    (["2 m^2"], "aero.engine_lift_slope", "one per engine"),
+    (["2 m^2", "-1 m^2"], "aero.engine_lift_slope[2]", "should be >= 0"),
+    (["2 m^2", "1 m"], "aero.engine_lift_slope[2]", "length"),
+], ids=["count", "negative", "dimension"])
+def test_bad_engine_lift_slopes_name_the_key(slopes, key, match):
+    with pytest.raises(wingss.WingssError, match=match) as info:
+        parse_wing_config(with_engines(engine_lift_slope=slopes))
+    assert key in str(info.value)
+
+
 @pytest.mark.parametrize("change,key,match", [
     ({"chord": "0 m"}, "aero.chord", "should be > 0"),
     ({"chord": "-1 ft"}, "aero.chord", "should be > 0"),

@@ -30,7 +30,8 @@ class AeroSpec:
     ----------
     strip : StripAero
         Chord [m], elastic axis (fraction of the chord from the leading edge), lift
-        slope [1/rad], density [kg/m³] and theory (SI when the file gave units).
+        slope [1/rad], density [kg/m³], theory and the engines' lift slopes
+        (C_Lα S)_e [m²/rad] (SI when the file gave units).
     speeds : (float, float)
         The flutter search range ``(lo, hi)`` [m/s], 0 <= lo < hi.
     """
@@ -60,7 +61,8 @@ def read_aero(r: Reader, raw: Any, wing: Wing) -> AeroSpec:
     WingFileError
         On a bending-only wing, a missing or unknown key, or a value out of range:
         chord <= 0, elastic axis outside [0, 1], lift slope <= 0, density < 0,
-        speeds not two values 0 <= lo < hi.
+        speeds not two values 0 <= lo < hi, engine lift slopes not one value >= 0 per
+        engine.
     """
     t = r.table("aero", raw, AERO)
     if not wing.has_torsion:
@@ -93,6 +95,21 @@ def read_aero(r: Reader, raw: Any, wing: Wing) -> AeroSpec:
     if len(speeds) != 2 or not 0 <= speeds[0] < speeds[1]:
         raise r.error("aero.speeds", f"aero.speeds is {show(raw_speeds)} but should be two "
                       "speeds [lo, hi] with 0 <= lo < hi (the flutter search range)")
+    slopes = None
+    if "engine_lift_slope" in t:
+        raw_slopes = r.array("aero.engine_lift_slope", t["engine_lift_slope"], 0)
+        if len(raw_slopes) != len(wing.engines):
+            raise r.error("aero.engine_lift_slope", f"aero.engine_lift_slope has "
+                          f"{len(raw_slopes)} entries but should have one per engine "
+                          f"({len(wing.engines)}, in the order of [[engines]])")
+        slopes = tuple(r.quantity(f"aero.engine_lift_slope[{j}]", v, "engine_lift_slope")
+                       for j, v in enumerate(raw_slopes, 1))
+        for j, v in enumerate(slopes, 1):
+            if v < 0:
+                raise r.error(f"aero.engine_lift_slope[{j}]",
+                              f"aero.engine_lift_slope[{j}] is {show(raw_slopes[j - 1])} but "
+                              "should be >= 0 (the nacelle's lift slope times its area, per "
+                              "radian)")
     strip = StripAero(chord=chord, elastic_axis=ea, lift_slope=cla, density=rho,
-                      theory=theory)
+                      theory=theory, engine_lift_slope=slopes)
     return AeroSpec(strip=strip, speeds=(speeds[0], speeds[1]))

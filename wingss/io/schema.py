@@ -47,6 +47,8 @@ nearest valid key suggested)::
     # density = "1.225 kg/m^3"      # >= 0; default sea level (in a file with units)
     # lift_slope = 6.2832     # c_l_alpha per rad > 0, bare; default 2 pi
     # theory = "unsteady"     # or "quasi-steady"
+    # engine_lift_slope = ["2 m^2", "1 m^2"]  # nacelle C_L_alpha*S per rad >= 0, one
+                              # per [[engines]] in order; default: no air load on them
 
     [damping]                 # optional; default kind = "none"
     kind = "rayleigh"         # "rayleigh", "modal" or "none"
@@ -66,7 +68,8 @@ engine mass [mass]; rotary_inertia [mass]*[length]^2; lift.scale
 [force]/[length]^2; lift.q0 and lift.q [force]/[length]; GJ [force]*[length]^2;
 torsional_inertia [mass]*[length] (``"8.64 kg*m"``: kg·m² per metre); cg_offset,
 engine offset and lift.offset [length]; pitch_inertia [mass]*[length]^2; aero.chord
-[length], aero.density [mass]/[length]^3, aero.speeds [length]/[time]. Mass-like
+[length], aero.density [mass]/[length]^3, aero.speeds [length]/[time],
+aero.engine_lift_slope [length]^2 (per radian). Mass-like
 quantities may be given as weights (``"0.101 lbf/in^3"``, ``"1200 lbf"``), converted
 with standard gravity; ``lb`` is the pound-mass.
 
@@ -131,7 +134,8 @@ WING = ("length", "EI", "EI_tip", "E", "I", "I_tip", "mass_per_length",
         "cg_offset")
 ENGINE = ("x", "mass", "rotary_inertia", "offset", "pitch_inertia")
 MESH = ("n_elements", "mass")
-AERO = ("chord", "elastic_axis", "lift_slope", "density", "theory", "speeds")
+AERO = ("chord", "elastic_axis", "lift_slope", "density", "theory", "speeds",
+        "engine_lift_slope")
 LIFT = {"elliptic": ("kind", "scale", "offset"), "uniform": ("kind", "q0", "offset"),
         "tabulated": ("kind", "x", "q", "offset")}
 #: keys a table of a given kind may leave out
@@ -159,7 +163,7 @@ _DIMENSIONS = {
     "scale": "[force]/[length]^2", "q0": _FORCE_PER_LENGTH, "q": _FORCE_PER_LENGTH,
     "GJ": "[force]*[length]^2", "torsional_inertia": "[mass]*[length]", "cg_offset": _LENGTH,
     "offset": _LENGTH, "pitch_inertia": "[mass]*[length]^2", "chord": _LENGTH,
-    "speeds": "[length]/[time]",
+    "speeds": "[length]/[time]", "engine_lift_slope": "[length]^2",
 }
 #: the SI unit of each dimension, for messages
 _SI = {"[length]": "m", "[force]*[length]^2": "N m^2", "[pressure]": "Pa",
@@ -398,9 +402,10 @@ def _dimensional_leaves(data: dict[str, Any]) -> Iterator[tuple[str, Any]]:
         for k in ("chord", "density"):
             if k in aero:
                 yield f"aero.{k}", aero[k]
-        if isinstance(aero.get("speeds"), list):
-            for j, item in enumerate(aero["speeds"], 1):
-                yield f"aero.speeds[{j}]", item
+        for k in ("speeds", "engine_lift_slope"):
+            if isinstance(aero.get(k), list):
+                for j, item in enumerate(aero[k], 1):
+                    yield f"aero.{k}[{j}]", item
 
 
 def detect_units(source: str, data: dict[str, Any]) -> bool:
