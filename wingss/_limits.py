@@ -89,9 +89,9 @@ FREQUENCY_SECONDS = 1.5e-7
 #: peak bytes per output (or input) × time sample of the modal time responses (measured
 #: 18, 20,001 samples)
 TIME_BYTES = 24.0
-#: seconds per mode × time sample of the modal time responses (measured 6.5e-8 sine,
-#: 8.8e-8 first-order hold, 400 modes)
-TIME_SECONDS = 1e-7
+#: seconds per mode × time sample of the modal time responses (measured 4e-9 sine,
+#: 1.5e-8 first-order hold, 400 modes and 200 outputs: twice the slower)
+TIME_SECONDS = 3e-8
 #: peak bytes per signal (state, output, input) × sample of :func:`wingss.simulate_lift`
 #: (measured 16, 32 and 200 states)
 SIMULATE_BYTES = 24.0

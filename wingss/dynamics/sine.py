@@ -142,7 +142,7 @@ def sine_response(
         :func:`~wingss.frequency_response`.
     WingssLimitError
         If the response needs more memory or time than the limits
-        (:mod:`wingss._limits`, ~24 B per output × sample, ~1e-7 s per mode × sample).
+        (:mod:`wingss._limits`, ~24 B per output × sample, ~3e-8 s per mode × sample).
     """
     mp = modal_map(modes, damping, load, outputs, n_modes, static_correction)
     W = non_negative("omega", omega)
