@@ -14,7 +14,7 @@ and peers (python-control, scipy, OpenSeesPy) — and a reference result. :func:
    same neighbour); a quick call is repeated inside its timing so that each timing lasts
    at least ``min_time`` (timeit-style: the mean of the repeats, garbage collection off
    during the timing; the repeats are set from a second, warm call when the first took
-   under 10·``min_time``, since a first call may pay for imports and caches); a slow
+   under ``WARM_AGAIN`` (2 s), since a first call may pay for imports and caches); a slow
    method (a warm-up over ``budget / rounds``) is timed in fewer rounds (at least 3),
    its rounds spread over the whole run;
 3. reports per method the median time and, for its ratio to the floor, the median of
@@ -55,6 +55,8 @@ __all__ = ["Method", "Benchmark", "compare", "machine", "peak_error", "max_rel_e
 
 RESULTS = Path(__file__).resolve().parent / "results"
 KINDS = ("floor", "wingss", "peer")
+#: a first call quicker than this [s] is followed by a second, warm one that sets the repeats
+WARM_AGAIN = 2.0
 
 
 @dataclass(frozen=True)
@@ -242,8 +244,8 @@ def compare(bench: Benchmark, case: str, methods: list[Method], reference: Any,
                                     "methods": list(rows.values()), "timed": False})
                 bench.write()
         del result
-        if warm[m.name] < 10 * args.min_time:  # the first call may import or cache:
-            t0 = time.perf_counter()           # time a warm one for the repeats
+        if warm[m.name] < WARM_AGAIN:  # the first call may import or cache: time a
+            t0 = time.perf_counter()   # warm one for the number of repeats
             m.fn()
             warm[m.name] = time.perf_counter() - t0
     rounds = max(args.rounds, 1)

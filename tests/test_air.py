@@ -193,6 +193,12 @@ def test_cli_flutter_text_json_and_figure(tmp_path, capsys):
     assert f"U_F = {ss.speed:.6g} m/s" in out and f"ω_F = {ss.frequency:.6g} rad/s" in out
     assert f"{ss.frequency / (2 * np.pi):.5g} Hz" in out and "U_D = " in out
     assert (tmp_path / "o" / "flutter_vg.png").read_bytes()[:8] == PNG
+    assert out.count("wrote ") == 1 and ".tmp-" not in out  # the file, not its temporary
+    first = ("divergence" if a.divergence_speed < ss.speed else "flutter")
+    assert f"first instability  {first} at U_" in out
+    assert main(["flutter", "--config", str(path), "--json", "--out", str(tmp_path / "j")]) == 0
+    out, err = capsys.readouterr()
+    assert json.loads(out)["found"] and err.startswith("wrote ") and ".tmp-" not in err
     assert main(["flutter", "--config", str(path), "--json", "--method", "pk"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert_allclose(doc["speed"], a.flutter("pk").speed, rtol=1e-12)

@@ -173,6 +173,7 @@ def test_simulate_example_is_exact(tmp_path, capsys):
     code, out, err = run(["simulate", "--config", "example", "--out", str(tmp_path), "--csv",
                           "--t-end", "2"], capsys)
     assert code == 0 and err == "" and "6 of 48 modes" in out
+    assert "samples to t = 2 s, ω = " in out  # the example wing is in SI units
     data = np.loadtxt(tmp_path / "simulate_v24.csv", delimiter=",", skiprows=1)
     a = wingss.Analysis.from_file("example")
     w = 0.8 * a.modes.omega[0]

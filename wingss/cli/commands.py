@@ -227,7 +227,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     k = min(k_asked, n_all)
     sys.stdout.write(f"exact modal solution: {k} of {n_all} modes"
                      + (" (the rest quasi-static)" if k < n_all else "")
-                     + f", {resp.time.size} samples to t = {resp.time[-1]:.4g}, "
+                     + f", {resp.time.size} samples to t = {resp.time[-1]:.4g}"
+                     + (f" {a.units.time}" if a.units.time else "") + ", "
                      f"ω = {omega:.4g} {a.units.frequency}\n" + _written(args, names))
     return 0
 

@@ -92,6 +92,11 @@ def flutter_text(a: Analysis, fl: FlutterResult) -> str:
     ud = a.divergence_speed
     lines.append(f"divergence speed   U_D = {ud:.6g} {u}" if np.isfinite(ud)
                  else "no divergence (the elastic axis is ahead of the aerodynamic centre)")
+    if np.isfinite(ud) and (not fl.found or ud < fl.speed):
+        lines.append(f"first instability  divergence at U_D = {ud:.6g} {u}"
+                     + (", below the flutter speed" if fl.found else ""))
+    elif fl.found:
+        lines.append(f"first instability  flutter at U_F = {fl.speed:.6g} {u}")
     return "\n".join([head, *lines])
 
 
@@ -251,4 +256,4 @@ def flutter_command(a: Analysis, method: str, speeds: Sequence[float] | None, as
         fig.savefig(path, format=fmt, dpi=120, bbox_inches="tight")
         plt.close(fig)
     text = json.dumps(flutter_doc(a, fl), allow_nan=False) if as_json else flutter_text(a, fl)
-    return text + "\n" + "".join(f"wrote {p}\n" for p in paths)
+    return text + "\n"
