@@ -107,6 +107,29 @@ def test_engine_lift_slopes_from_the_file_reach_the_air_loads():
     assert np.abs(A_file - A_bare).max() > 1e-6 * np.abs(A_bare).max()
 
 
+def test_the_example_files_commented_torsion_and_aero_lines_make_a_wing_in_air(tmp_path):
+    """``wingss init`` prints the example; its commented bending–torsion and [aero] lines,
+    uncommented as a user would, load and give a wing in air."""
+    import re
+
+    text = builtin_path("example").read_text(encoding="utf-8")
+    keys = {"GJ", "torsional_inertia", "cg_offset", "offset", "pitch_inertia", "chord",
+            "elastic_axis", "speeds", "density", "lift_slope", "theory", "engine_lift_slope"}
+    lines = []
+    for line in text.splitlines():
+        m = re.match(r"# (\[aero\]|(\w+) = )", line)
+        if m and (m.group(1) == "[aero]" or m.group(2) in keys):
+            line = line[2:]
+        lines.append(line)
+    path = tmp_path / "full.toml"
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    cfg = load_wing_file(path)
+    assert cfg.wing.has_torsion and cfg.aero is not None
+    assert cfg.aero.strip.engine_lift_slope == (3.0, 3.0)
+    assert cfg.wing.engines[0].offset == -2.5
+    assert load_wing_file(builtin_path("example")).aero is None  # as shipped: bending only
+
+
 @pytest.mark.parametrize("slopes,key,match", [
     (["2 m^2"], "aero.engine_lift_slope", "one per engine"),
     (["2 m^2", "-1 m^2"], "aero.engine_lift_slope[2]", "should be >= 0"),

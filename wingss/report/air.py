@@ -92,11 +92,15 @@ def flutter_text(a: Analysis, fl: FlutterResult) -> str:
     ud = a.divergence_speed
     lines.append(f"divergence speed   U_D = {ud:.6g} {u}" if np.isfinite(ud)
                  else "no divergence (the elastic axis is ahead of the aerodynamic centre)")
-    if np.isfinite(ud) and (not fl.found or ud < fl.speed):
+    top = float(fl.speeds[-1])
+    if fl.found and not ud < fl.speed:
+        lines.append(f"first instability  flutter at U_F = {fl.speed:.6g} {u}")
+    elif ud <= top or fl.found:
         lines.append(f"first instability  divergence at U_D = {ud:.6g} {u}"
                      + (", below the flutter speed" if fl.found else ""))
-    elif fl.found:
-        lines.append(f"first instability  flutter at U_F = {fl.speed:.6g} {u}")
+    else:  # flutter was searched only up to top: beyond it nothing is known
+        lines.append(f"first instability  none below U = {top:.6g} {u} (the top of the "
+                     "flutter search)")
     return "\n".join([head, *lines])
 
 
