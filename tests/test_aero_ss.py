@@ -135,6 +135,21 @@ def test_gust_response_and_turbulence():
     assert list(tb.to_pandas().index) == ["v_tip", "twist_tip", "M_root"]
 
 
+def test_gusts_past_the_first_instability_are_refused():
+    """Past flutter the wing in air has a pole in the right half-plane: gust peaks and the
+    stationary turbulence response have no bound, so they are refused naming the pole."""
+    md = _modes()
+    fl = wingss.flutter(md, None, AERO, (1.0, 250.0))
+    above = wingss.aeroelastic_ss(md, None, AERO, 1.05 * fl.speed, outputs=["v_tip"])
+    assert np.max(np.linalg.eigvals(above.A).real) > 0  # the reference: unstable there
+    for call in (lambda: wingss.gust_sweep(above, [60.0]),
+                 lambda: wingss.turbulence_rms(above, sigma=1.0)):
+        with pytest.raises(wingss.WingssValueError, match="unstable .* past its flutter"):
+            call()
+    below = wingss.aeroelastic_ss(md, None, AERO, 0.95 * fl.speed, outputs=["v_tip"])
+    assert np.all(np.isfinite(wingss.turbulence_rms(below, sigma=1.0).rms))
+
+
 def test_von_karman_spectrum_integrates_to_sigma_squared():
     U, L, sig = 120.0, 762.0, 1.7
     f = lambda w: float(wingss.von_karman_psd(np.array([w]), sig, L, U)[0])  # noqa: E731

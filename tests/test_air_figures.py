@@ -98,3 +98,45 @@ def test_report_has_gust_and_turbulence(tmp_path: object) -> None:
     assert f"U = {GUST_FRACTION * ss.speed:.4g} m/s" in text
     for i, o in enumerate(outs):  # the table shows the computed values
         assert f"{turb.rms[i]:g}" in text and f"{sweep.worst()[o][1]:g}" in text
+
+
+DIVERGENT_FIRST = """name = "wing that diverges first"
+[wing]
+length = "14 m"
+EI = "2.0e7 N*m^2"
+mass_per_length = "220 kg/m"
+GJ = "1.2e7 N*m^2"
+torsional_inertia = "30 kg*m"
+cg_offset = "0.15 m"
+[[engines]]
+x = "5 m"
+mass = "2200 kg"
+offset = "-1.8 m"
+pitch_inertia = "900 kg*m^2"
+[mesh]
+n_elements = 16
+[lift]
+kind = "elliptic"
+scale = "500 N/m^2"
+[damping]
+kind = "rayleigh"
+xi = 0.02
+[aero]
+chord = "3 m"
+elastic_axis = 0.4
+speeds = ["5 m/s", "400 m/s"]
+"""
+
+
+def test_report_gusts_below_divergence_when_it_comes_first(tmp_path: object) -> None:
+    """Gusts at 0.8 of the flutter speed were past divergence here (an unstable wing,
+    a 28 m tip peak on a 14 m span): they are taken at 0.8 of the first instability."""
+    path = Path(str(tmp_path)) / "w.toml"
+    path.write_text(DIVERGENT_FIRST, encoding="utf-8")
+    a = wingss.Analysis.from_file(path)
+    ud, uf = a.divergence_speed, a.flutter("ss").speed
+    assert ud < uf  # the case: divergence first
+    out = Path(str(tmp_path)) / "r"
+    write_report(a, out)
+    text = (out / "report.md").read_text(encoding="utf-8")
+    assert f"at {GUST_FRACTION:g} of the divergence speed (U = {GUST_FRACTION * ud:.4g} m/s" in text

@@ -50,6 +50,19 @@ def _gust_system(sys: Any, speed: float | None) -> tuple[ct.StateSpace, float]:
     return g, positive("speed", U)
 
 
+def _require_stable(g: ct.StateSpace, U: float, what: str) -> None:
+    """Refuse a wing in air that is unstable at U: ``what`` would grow without bound."""
+    if not g.nstates:
+        return
+    poles = np.linalg.eigvals(g.A)
+    worst = poles[np.argmax(poles.real)]
+    if worst.real > 1e-9 * max(float(np.abs(poles).max()), 1.0):
+        raise WingssValueError(
+            f"Parameter sys is the wing in air at U = {U:.6g}, which is unstable (a pole at "
+            f"{complex(worst):.4g}: past its flutter or divergence speed), so {what} has no "
+            "bound; take a speed below both (wingss.flutter, wingss.divergence_speed)")
+
+
 def cs25_gust_amplitude(length: float, reference_velocity: float = 17.07,
                         alleviation: float = 1.0) -> float:
     """Design gust velocity of CS-25.341(a): U_ds = U_ref F_g (H/107)^(1/6), H = length/2.
@@ -193,8 +206,11 @@ def gust_sweep(sys: ct.StateSpace, lengths: Sequence[float] | np.ndarray,
     Raises
     ------
     WingssTypeError, WingssValueError
-        As :func:`gust_response`, or for non-positive lengths.
+        As :func:`gust_response`, for non-positive lengths, or if the wing in air is
+        unstable at the speed (past flutter or divergence: the peaks have no bound).
     """
+    g, U = _gust_system(sys, speed)
+    _require_stable(g, U, "the peak of a gust response")
     ells = finite_array("lengths", lengths, ndim=1)
     amps = np.array([float(amplitude(float(e))) if callable(amplitude) else float(amplitude)
                      for e in ells])
@@ -299,9 +315,11 @@ def turbulence_rms(sys: ct.StateSpace, sigma: float, scale_length: float = 762.0
     Raises
     ------
     WingssTypeError, WingssValueError
-        As :func:`gust_response`, or for a bad ``sigma``, ``scale_length`` or grid.
+        As :func:`gust_response`, for a bad ``sigma``, ``scale_length`` or grid, or if
+        the wing in air is unstable at the speed (no stationary response exists).
     """
     g, U = _gust_system(sys, speed)
+    _require_stable(g, U, "the response to stationary turbulence")
     L = positive("scale_length", scale_length)
     s = positive("sigma", sigma)
     if omega is None:

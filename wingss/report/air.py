@@ -28,7 +28,8 @@ from .markdown import table
 __all__ = ["air_section", "flutter_command", "flutter_doc", "flutter_text", "flutter_figure",
            "gust_results", "shape_figure"]
 
-#: the gust and turbulence responses are shown at this fraction of the flutter speed
+#: the gust and turbulence responses are shown at this fraction of the first instability
+#: speed (flutter or divergence, whichever is lower)
 GUST_FRACTION = 0.8
 #: CS-25.341(a): gust gradients H = 9..107 m, lengths ℓ = 2H
 GUST_LENGTHS = np.geomspace(18.0, 214.0, 15)
@@ -157,7 +158,10 @@ def gust_results(a: Analysis, speed: float) -> tuple[GustSweep, Turbulence, list
 
 
 def _gust_part(a: Analysis, w: Page, ss: FlutterResult) -> None:
-    U = GUST_FRACTION * ss.speed
+    ud = a.divergence_speed
+    first, name = ((ud, "divergence") if np.isfinite(ud) and ud < ss.speed
+                   else (ss.speed, "flutter"))
+    U = GUST_FRACTION * first
     sweep, turb, outs = gust_results(a, U)
     units = {"length": "m", "time": "s", "force": "N"}
     worst = sweep.worst()
@@ -166,8 +170,8 @@ def _gust_part(a: Analysis, w: Page, ss: FlutterResult) -> None:
     rows = [[f"{label[o]}: {o}", worst[o][0], worst[o][1], turb.rms[i], turb.N0[i]]
             for i, o in enumerate(turb.outputs)]
     sigma, scale = TURBULENCE
-    w.add(f"### Gusts and turbulence at {GUST_FRACTION:g} of the flutter speed (U = {U:.4g} "
-          f"m/s)\n\nDiscrete 1-cos vertical gusts of lengths {GUST_LENGTHS[0]:g}–"
+    w.add(f"### Gusts and turbulence at {GUST_FRACTION:g} of the {name} speed (U = {U:.4g} "
+          f"m/s, below the first instability)\n\nDiscrete 1-cos vertical gusts of lengths {GUST_LENGTHS[0]:g}–"
           f"{GUST_LENGTHS[-1]:g} m with the CS-25.341(a) design velocity (reference 17.07 m/s, "
           "scaled by (H/107 m)^(1/6)), uniform over the span, through Küssner's lag; "
           f"continuous von Kármán turbulence of σ_w = {sigma:g} m/s and L = {scale:g} m. "
