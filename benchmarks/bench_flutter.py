@@ -1,26 +1,37 @@
-"""Flutter search of the Goland wing: state space (rational C(k)) against p-k (exact C(k)).
+"""Flutter search of the Goland wing: state space (rational C(k)) and p-k (exact C(k)).
 
 Run: ``OPENBLAS_NUM_THREADS=1 python benchmarks/bench_flutter.py`` (about two minutes).
 
 Case: the Goland wing (``wingss.goland_wing()``, 40 consistent-mass bending–torsion
 elements, chord 1.8288 m, elastic axis at 33 % chord, sea level, no structural damping),
-its first 8 and 20 modes; a flutter search over 100 speeds equally spaced in 1–250 m/s
-and the crossing refined by a root finder.
+its first 8 and 20 modes; a flutter search over 100 speeds equally spaced in 1–250 m/s,
+the crossing refined by :func:`scipy.optimize.brentq` to 1e-7 relative in speed (xtol =
+1e-7 · U_lo, rtol = 1e-7, wingss's setting). Each method has its own floor, doing the same
+refinement; both floors use wingss's modal aerodynamics (``aero_modal``, timed with them).
 
-Floor (``floor_search`` below): the eigenvalues of the aeroelastic state matrix at the
-100 speeds, nothing more — A(U) = A0 + U A1 + U² A2 (checked at U = 170 m/s) from the
-``wingss.aeroelastic_ss`` state matrices at U = 1, 2, 3 m/s, ``numpy.linalg.eigvals`` at
-each speed, and the flutter speed by linear interpolation of the largest real part between
-the two speeds that bracket its zero: no tracking, no refinement.
+State space, floor (``ss_floor``): the state matrix A(U) = A0 + U A1 + U² A2 (modes and
+Wagner lags, the matrix ``wingss.flutter`` uses; its coefficients from ``state_matrix`` at
+U = 0, ±250 m/s; checked against ``state_matrix`` at 170 m/s, and its eigenvalues against
+those of ``wingss.aeroelastic_ss``, which carries uncoupled gust and root-load lag states
+besides), ``numpy.linalg.eigvals`` of the 100 matrices in one call, and brentq on the
+largest real part between the two speeds that bracket its first zero (the values at the
+bracket's ends reused): no tracking. wingss: ``wingss.flutter(md, None, aero, speeds,
+method="ss")``, which also tracks the branches (MAC continuation, the V-g curves).
 
-wingss: ``wingss.flutter(md, None, aero, (1, 250), method="ss")`` (eigenvalues of the
-same state matrix tracked by MAC continuation, crossing refined by brentq) and
-``method="pk"`` (the p-k iteration with the exact Theodorsen C(k) from scipy's Hankel
-functions, at the same 100 speeds, crossing refined).
+p-k, floor (``pk_floor``): per speed, all modes at once (batched ``eigvals``), the p-k
+iteration — C(k) at k = |ω| b / U from scipy's Hankel functions, the eigenvalues of the
+2n × 2n flutter matrix, the eigenvalue nearest the mode's last one, the next ω by the
+secant on Im p(ω) − ω (the fixed point Im p when no secant step is available or it is over
+50 times the fixed-point step) — until |Im p − ω| <= 1e-10 · max(|p|, 1), wingss's test;
+each mode started at the linear prediction from the two previous speeds; then brentq on
+the fluttering mode's real part, that mode alone iterated inside the bracket. wingss:
+``method="pk"`` (the same iteration, branches chosen by MAC and distance).
 
-Reference and accuracy: the p-k flutter speed of the same model (exact C(k)); the error
-is |U_F / U_F,pk − 1|. Required: 1e-2 for the state-space methods (R. T. Jones' C(k) is
-within 0.015 of the exact one), 1e-9 for the p-k method itself (the reference).
+Reference and accuracy: the flutter speed of each model solved tighter — the floor's
+computation with brentq to 1e-13 (and, p-k, the iteration to 1e-13); the error is
+|U_F / U_F,ref − 1|, required <= 2e-7 (brentq's 1e-7 in speed, on both sides of the
+root). The state-space point differs from the p-k one by the error of Jones' C(k) (about
+0.3 %; ``speed_difference_ss_vs_pk`` in the case's facts).
 """
 
 from __future__ import annotations
@@ -32,70 +43,154 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _measure import Benchmark, Method, compare, parse_args  # noqa: E402, I001
 
 import numpy as np  # noqa: E402
+from scipy.optimize import brentq  # noqa: E402
+from scipy.special import hankel2  # noqa: E402
 
 import wingss  # noqa: E402
+from wingss.aero.statespace import AeroModal, aero_modal, state_matrix  # noqa: E402
 
 N_ELEMENTS = 40
 SPEEDS = np.linspace(1.0, 250.0, 100)
-TOL = 1e-2
+RTOL = 1e-7  # wingss's refinement of the crossing
+TOL = 2e-7
 
 
-def floor_search(md: wingss.Modes, aero: wingss.StripAero, k: int) -> float:
-    """Flutter speed from the eigenvalues of A(U) at SPEEDS, crossing interpolated."""
-    A0, A1, A2 = coefficients(md, aero, k)
-    top = np.array([np.linalg.eigvals(A0 + u * A1 + u * u * A2).real.max() for u in SPEEDS])
-    j = int(np.flatnonzero((top[:-1] <= 0) & (top[1:] > 0))[0])
-    return float(SPEEDS[j] - top[j] * (SPEEDS[j + 1] - SPEEDS[j]) / (top[j + 1] - top[j]))
+def coefficients(am: AeroModal) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A0, A1, A2 of A(U) = A0 + U A1 + U² A2 from the state matrices at U = 0, ±s."""
+    s = float(SPEEDS[-1])
+    a0, ap, am_ = (state_matrix(am, u) for u in (0.0, s, -s))
+    return a0, (ap - am_) / (2 * s), ((ap + am_) / 2 - a0) / s**2
 
 
-def coefficients(md: wingss.Modes, aero: wingss.StripAero, k: int
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A0, A1, A2 of A(U) = A0 + U A1 + U² A2 from the state matrices at U = 1, 2, 3."""
-    a1, a2, a3 = (np.asarray(wingss.aeroelastic_ss(md, None, aero, u, n_modes=k).A)
-                  for u in (1.0, 2.0, 3.0))
-    c2 = (a1 - 2 * a2 + a3) / 2
-    c1 = a2 - a1 - 3 * c2
-    return a1 - c1 - c2, c1, c2
+def _bracket(re: np.ndarray) -> tuple[int, int]:
+    """(speed index j, column i) of the first up-crossing of zero of the columns of re."""
+    up = (re[:-1] <= 0) & (re[1:] > 0)
+    j = int(np.flatnonzero(up.any(axis=1))[0])
+    return j, int(np.flatnonzero(up[j])[0])
+
+
+def ss_floor(md: wingss.Modes, aero: wingss.StripAero, k: int, rtol: float = RTOL) -> float:
+    """Flutter speed: eigvals of A(U) at SPEEDS, brentq on the largest real part."""
+    A0, A1, A2 = coefficients(aero_modal(md, aero, k, root=False))
+
+    def top(u: np.ndarray) -> np.ndarray:
+        u = u[:, None, None]
+        return np.linalg.eigvals(A0 + u * A1 + u * u * A2).real.max(axis=1)
+
+    re = top(SPEEDS)
+    j, _ = _bracket(re[:, None])
+    lo, hi = SPEEDS[j], SPEEDS[j + 1]
+    memo = {lo: re[j], hi: re[j + 1]}
+    return brentq(lambda u: memo[u] if u in memo else top(np.array([u]))[0], lo, hi,
+                  xtol=rtol * lo, rtol=rtol)
+
+
+def pk_floor(md: wingss.Modes, aero: wingss.StripAero, k: int, rtol: float = RTOL,
+             tol: float = 1e-10) -> float:
+    """Flutter speed by the p-k iteration at SPEEDS, brentq on the fluttering mode."""
+    am = aero_modal(md, aero, k, root=False)
+    (b, Ev, Ed, _, O), = am.groups  # one semichord
+    Mi = np.linalg.inv(np.eye(k) + am.Ma[:k])
+    Z, eye = np.zeros((k, k)), np.eye(k)
+    B0 = np.block([[Z, eye], [-Mi * am.omega**2, -Mi * am.alpha]])
+    B1 = np.block([[Z, Z], [Z, -Mi @ am.Ca[:k]]])
+    Gv = np.block([[Z, Z], [Z, Mi @ O[:k] @ Ev]])
+    Gd = np.block([[Z, Z], [Mi @ O[:k] @ Ed, Z]])
+
+    def pk(U: float, lam0: np.ndarray) -> np.ndarray:
+        lam, act = np.array(lam0, complex), np.arange(np.size(lam0))
+        w, w0, g0 = lam.imag.copy(), np.full(lam.size, np.nan), np.full(lam.size, np.nan)
+        base, G = B0 + U * B1, U * Gv + U * U * Gd
+        for _ in range(60):
+            h1, h0 = hankel2(1, np.abs(w[act]) * b / U), hankel2(0, np.abs(w[act]) * b / U)
+            ev = np.linalg.eigvals(base + (h1 / (h1 + 1j * h0))[:, None, None] * G)
+            p = ev[np.arange(act.size), np.argmin(np.abs(ev - lam[act, None]), axis=1)]
+            g = p.imag - w[act]
+            with np.errstate(all="ignore"):
+                sec = w[act] - g * (w[act] - w0[act]) / (g - g0[act])
+            w0[act], g0[act], lam[act] = w[act], g, p
+            w[act] = np.where(np.isfinite(sec) & (np.abs(sec - w[act]) <= 50 * np.abs(g)),
+                              sec, p.imag)
+            act = act[np.abs(g) > tol * np.maximum(np.abs(p), 1.0)]
+            if not act.size:
+                break
+        return lam
+
+    def predict(Ua: float, la: np.ndarray, Ub: float, lb: np.ndarray, u: float) -> np.ndarray:
+        return lb + (lb - la) * (u - Ub) / (Ub - Ua)
+
+    L = [pk(SPEEDS[0], 1j * am.omega)]
+    L.append(pk(SPEEDS[1], L[0]))
+    for n in range(2, SPEEDS.size):
+        L.append(pk(SPEEDS[n], predict(SPEEDS[n - 2], L[-2], SPEEDS[n - 1], L[-1], SPEEDS[n])))
+    re = np.array(L).real
+    j, i = _bracket(re)
+    lo, hi = SPEEDS[j], SPEEDS[j + 1]
+    memo = {lo: re[j, i], hi: re[j + 1, i]}
+
+    def f(u: float) -> float:
+        if u not in memo:
+            memo[u] = pk(u, predict(SPEEDS[j - 1], L[j - 1][i:i + 1], lo, L[j][i:i + 1], u))[0].real
+        return memo[u]
+
+    return brentq(f, lo, hi, xtol=rtol * lo, rtol=rtol)
 
 
 def rel_error(u: float, ref: float) -> float:
     return abs(u / ref - 1.0)
 
 
+def check_matrix(md: wingss.Modes, aero: wingss.StripAero, k: int) -> int:
+    """The floor's A(U) is wingss's state matrix and the public model's; its size."""
+    am = aero_modal(md, aero, k, root=False)
+    c0, c1, c2 = coefficients(am)
+    a170 = state_matrix(am, 170.0)
+    gap = np.abs(c0 + 170 * c1 + 170**2 * c2 - a170).max() / np.abs(a170).max()
+    assert gap < 1e-12, f"A(U) is not quadratic in U: {gap:.1e}"
+    big = np.linalg.eigvals(np.asarray(wingss.aeroelastic_ss(md, None, aero, 170.0,
+                                                             n_modes=k).A))
+    small = np.linalg.eigvals(a170)
+    miss = max(np.min(np.abs(big - lam)) / abs(lam) for lam in small)
+    assert miss < 1e-8, f"state_matrix's eigenvalues not those of aeroelastic_ss: {miss:.1e}"
+    return int(a170.shape[0])
+
+
 def main() -> None:
     args = parse_args(__doc__)
     bench = Benchmark("bench_flutter", f"Flutter search, Goland wing ({N_ELEMENTS} elements, "
-                      "100 speeds and the refined crossing)", __doc__,
-                      "numpy eigenvalues of the aeroelastic state matrix at the 100 speeds, "
-                      "crossing by linear interpolation (no tracking, no refinement)", args)
+                      "100 speeds and the crossing refined to 1e-7)", __doc__,
+                      "state space: numpy eigvals of A(U) at the 100 speeds and brentq on the "
+                      "largest real part; p-k: the p-k iteration at the 100 speeds, batched "
+                      "over modes, and brentq on the fluttering mode", args)
     md = wingss.modes(wingss.discretize(wingss.goland_wing(), N_ELEMENTS), n=20)
     aero = wingss.StripAero(6 * 0.3048, 0.33)
     for k in (8, 20):
-        c0, c1, c2 = coefficients(md, aero, k)
-        a170 = np.asarray(wingss.aeroelastic_ss(md, None, aero, 170.0, n_modes=k).A)
-        gap = np.abs(c0 + 170 * c1 + 170**2 * c2 - a170).max() / np.abs(a170).max()
-        assert gap < 1e-9, f"A(U) is not quadratic in U: {gap:.1e}"
-        pk = wingss.flutter(md, None, aero, SPEEDS, method="pk", n_modes=k)
+        n_states = check_matrix(md, aero, k)
         ss = wingss.flutter(md, None, aero, SPEEDS, method="ss", n_modes=k)
-        methods = [
-            Method("floor: numpy eigvals at 100 speeds, crossing interpolated", "floor",
-                   lambda k=k: floor_search(md, aero, k)),
+        pk = wingss.flutter(md, None, aero, SPEEDS, method="pk", n_modes=k)
+        info = {"n_modes": k, "n_speeds": SPEEDS.size, "n_states": n_states,
+                "U_F_ss": ss.speed, "U_F_pk": pk.speed,
+                "omega_F_ss": ss.frequency, "omega_F_pk": pk.frequency,
+                "speed_difference_ss_vs_pk": ss.speed / pk.speed - 1.0,
+                "frequency_difference_ss_vs_pk": ss.frequency / pk.frequency - 1.0}
+        ref_ss = ss_floor(md, aero, k, rtol=1e-13)
+        compare(bench, f"{k} modes, state space", [
+            Method("floor: eigvals at 100 speeds, brentq on max Re λ", "floor",
+                   lambda k=k: ss_floor(md, aero, k)),
             Method('wingss.flutter(method="ss"), Jones lags', "wingss",
                    lambda k=k: wingss.flutter(md, None, aero, SPEEDS, method="ss",
                                               n_modes=k).speed),
+        ], ref_ss, rel_error, TOL, accuracy="|U_F / U_F(state space, brentq to 1e-13) − 1|",
+            info={**info, "U_F_reference": ref_ss})
+        ref_pk = pk_floor(md, aero, k, rtol=1e-13, tol=1e-13)
+        compare(bench, f"{k} modes, p-k", [
+            Method("floor: p-k iteration at 100 speeds, brentq", "floor",
+                   lambda k=k: pk_floor(md, aero, k)),
             Method('wingss.flutter(method="pk"), exact C(k)', "wingss",
                    lambda k=k: wingss.flutter(md, None, aero, SPEEDS, method="pk",
-                                              n_modes=k).speed, tol=1e-9,
-                   note="the reference itself"),
-        ]
-        compare(bench, f"{k} modes", methods, pk.speed, rel_error, TOL,
-                accuracy="|U_F / U_F(p-k, exact C(k)) − 1|",
-                info={"n_modes": k, "n_speeds": SPEEDS.size,
-                      "n_states": int(c0.shape[0]),
-                      "U_F_ss": ss.speed, "U_F_pk": pk.speed,
-                      "omega_F_ss": ss.frequency, "omega_F_pk": pk.frequency,
-                      "speed_difference_ss_vs_pk": ss.speed / pk.speed - 1.0,
-                      "frequency_difference_ss_vs_pk": ss.frequency / pk.frequency - 1.0})
+                                              n_modes=k).speed),
+        ], ref_pk, rel_error, TOL, accuracy="|U_F / U_F(p-k, iteration and brentq to 1e-13) − 1|",
+            info={**info, "U_F_reference": ref_pk})
     bench.write()
 
 

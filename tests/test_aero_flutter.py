@@ -18,6 +18,7 @@ import pytest
 from exact_coupled import GOLAND, divergence_speed_uniform, goland_flutter
 
 import wingss
+from wingss.aero import branches
 from wingss.aero.statespace import aero_modal, state_matrix
 
 AERO = wingss.StripAero(chord=GOLAND["c"], elastic_axis=GOLAND["x_ea_over_c"], density=1.225)
@@ -125,3 +126,48 @@ def test_divergence_none_with_axis_ahead_of_quarter_chord():
 def test_bad_flutter_input(kwargs, match):
     with pytest.raises(wingss.WingssValueError, match=match):
         wingss.flutter(_modes(10, 4), None, AERO, **kwargs)
+
+
+def _pk_residual(am, U, p):
+    """σ_min / σ_max of the p-k flutter matrix p² Mt + p C(p) + K(p), C(k) at |Im p| b / U."""
+    k = am.k
+    (b, Ev, Ed, _, O), = am.groups
+    C = wingss.theodorsen(abs(p.imag) * b / U)
+    T = (p * p * (np.eye(k) + am.Ma[:k]) + p * (np.diag(am.alpha) + U * am.Ca[:k]
+         - U * C * O[:k] @ Ev) + np.diag(am.omega**2) - U * U * C * O[:k] @ Ed)
+    s = np.linalg.svd(T, compute_uv=False)
+    return s[-1] / s[0]
+
+
+def test_pk_eigenvalues_are_fixed_points_of_the_exact_flutter_matrix():
+    # every tracked p is an eigenvalue of the flutter matrix with C at its own k = Im p b/U
+    # (the p-k condition, built here from the modal matrices), and the flutter point is a
+    # root of the flutter determinant at p = iω with Theodorsen's exact C
+    md = _modes(20, 6)
+    r = wingss.flutter(md, None, AERO, (100.0, 160.0), method="pk", n_speeds=9)
+    am = aero_modal(md, AERO, 6, root=False)
+    worst = max(_pk_residual(am, U, p) for U, row in zip(r.speeds, r.eigenvalues) for p in row)
+    assert worst < 1e-9
+    assert _pk_residual(am, r.speed, 1j * r.frequency) < 1e-6  # U_F to 1e-7 by brentq
+
+
+def test_eigenvalue_shortcut_makes_the_rules_choices(monkeypatch):
+    # with every null-vector residual refused, each speed (ss) and iteration (pk) takes
+    # eig and the full MAC + distance cost: the branches and the flutter point are the same
+    md = _modes(20, 6)
+    fast = {m: wingss.flutter(md, None, AERO, (10.0, 200.0), method=m, n_speeds=40)
+            for m in ("ss", "pk")}
+    monkeypatch.setattr(branches, "_RESIDUAL", 0.0)
+    for m, a in fast.items():
+        b = wingss.flutter(md, None, AERO, (10.0, 200.0), method=m, n_speeds=40)
+        assert np.max(np.abs(a.eigenvalues - b.eigenvalues) / np.abs(b.eigenvalues)) < 1e-9
+        assert abs(a.speed / b.speed - 1) < 1e-9 and a.mode == b.mode
+        assert np.max(np.abs(a.shape - b.shape)) < 1e-6
+
+
+def test_state_matrix_quadratic_in_speed():
+    am = aero_modal(_modes(20, 6), AERO, 6, root=False)
+    ss = branches._SS(am, 250.0)
+    for U in (0.0, 37.0, 170.0, 250.0, 400.0):
+        A = state_matrix(am, U)
+        assert np.abs(ss.matrices(U) - A).max() <= 1e-13 * np.abs(A).max()

@@ -10,12 +10,16 @@ Two methods, one result (:class:`FlutterResult`):
   halved where the match is ambiguous. Never sorted by frequency.
 * ``"pk"`` — the p-k method with the exact C(k) (:func:`~wingss.aero.theodorsen.theodorsen`):
   at each speed each branch iterates p from the quadratic eigenproblem with the
-  aerodynamics frozen at k = Im(p)·b/U until Im p converges. Exact at zero damping, so its
+  aerodynamics frozen at k = |ω|·b/U (ω the fixed point Im p, or the secant on Im p(ω) − ω)
+  until |Im p − ω| <= 1e-10·max(|p|, 1), the branches of a speed together. Exact at zero
+  damping, so its
   flutter point is that of Theodorsen's theory itself; the state-space point differs by the
   error of the rational approximation (Jones: |ΔC| <= 0.015).
 
-The flutter point is the lowest speed where a branch's real part crosses zero from below,
-refined by :func:`scipy.optimize.brentq` to 1e-7 relative in speed.
+The tracking is :mod:`wingss.aero.branches` (eigenvalues only where they settle the
+choice, ``eig`` where not). The flutter point is the lowest speed where a branch's real
+part crosses zero from below, refined by :func:`scipy.optimize.brentq` to 1e-7 relative
+in speed (p-k: that branch alone iterated inside the bracket).
 """
 
 from __future__ import annotations
@@ -26,15 +30,15 @@ from typing import Any
 
 import matplotlib.pyplot as plt
 import numpy as np
-from scipy.optimize import brentq, linear_sum_assignment
+from scipy.optimize import brentq
 
 from .._validate import WingssValueError, _show, finite_array, integer_at_least, one_of
 from ..dynamics.signals import modal_alpha, mode_count
 from ..modal.damping import Damping
 from ..modal.modes import Modes
-from .statespace import AeroModal, aero_modal, state_matrix
+from .branches import _PK, _SS
+from .statespace import aero_modal
 from .strip import StripAero
-from .theodorsen import theodorsen
 
 __all__ = ["FlutterResult", "flutter", "METHODS"]
 
@@ -159,106 +163,6 @@ class FlutterResult:
         return [ax_g, ax_f]
 
 
-# ---------------------------------------------------------------------------- tracking
-
-def _mac(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """MAC of the columns of a (k, m) with the columns of b (k, p): (m, p)."""
-    num = np.abs(a.conj().T @ b) ** 2
-    den = np.outer(np.sum(np.abs(a) ** 2, axis=0), np.sum(np.abs(b) ** 2, axis=0))
-    return num / np.maximum(den, 1e-300)
-
-
-def _cost(lam_pred: np.ndarray, vec: np.ndarray, cand: np.ndarray, cvec: np.ndarray
-          ) -> np.ndarray:
-    scale = np.maximum(np.abs(lam_pred), 1e-12)[:, None]
-    return (1.0 - _mac(vec, cvec)) + np.abs(cand[None, :] - lam_pred[:, None]) / scale
-
-
-class _SS:
-    """Eigenpairs of the state matrix (modal parts), candidates with Im >= 0."""
-
-    def __init__(self, am: AeroModal) -> None:
-        self.am = am
-
-    def eig(self, U: float) -> tuple[np.ndarray, np.ndarray]:
-        lam, V = np.linalg.eig(state_matrix(self.am, U))
-        keep = lam.imag >= -1e-9 * np.maximum(np.abs(lam), 1.0)
-        return lam[keep], V[: self.am.k, keep]
-
-    def step(self, U: float, lam_pred: np.ndarray, vec: np.ndarray
-             ) -> tuple[np.ndarray, np.ndarray, float]:
-        cand, cvec = self.eig(U)
-        cost = _cost(lam_pred, vec, cand, cvec)
-        rows, cols = linear_sum_assignment(cost)
-        order = np.empty(len(rows), int)
-        order[rows] = cols
-        return cand[order], cvec[:, order], float(cost[rows, cols].max())
-
-
-class _PK:
-    """p-k iteration with the exact C(k), branch by branch."""
-
-    def __init__(self, am: AeroModal) -> None:
-        self.am = am
-        k = am.k
-        self.groups = [(b, O[:k] @ Ev, O[:k] @ Ed) for b, Ev, Ed, _, O in am.groups]
-        self.Mt_inv = np.linalg.inv(np.eye(k) + am.Ma[:k])
-
-    def matrix(self, U: float, omega: float) -> np.ndarray:
-        am, k = self.am, self.am.k
-        Ce = np.diag(am.alpha) + U * (am.Ca[:k] - am.Ce[:k])  # engines: quasi-steady
-        Ke = (np.diag(am.omega**2) - U * U * am.Ke[:k]).astype(complex)
-        if U > 0:
-            for b, RQv, RQd in self.groups:
-                C = complex(theodorsen(abs(omega) * b / U))
-                Ce = Ce - U * C * RQv
-                Ke = Ke - U * U * C * RQd
-        A = np.zeros((2 * k, 2 * k), complex)
-        A[:k, k:] = np.eye(k)
-        A[k:, :k] = -self.Mt_inv @ Ke
-        A[k:, k:] = -self.Mt_inv @ Ce
-        return A
-
-    def branch(self, U: float, lam: complex, vec: np.ndarray) -> tuple[complex, np.ndarray]:
-        k = self.am.k
-        for _ in range(60):
-            ev, V = np.linalg.eig(self.matrix(U, lam.imag))
-            c = _cost(np.array([lam]), vec[:, None], ev, V[:k])[0]
-            j = int(np.argmin(c))
-            new, vec = complex(ev[j]), V[:k, j]
-            if abs(new.imag - lam.imag) <= 1e-10 * max(abs(new), 1.0):
-                return new, vec
-            lam = new
-        return new, vec
-
-    def step(self, U: float, lam_pred: np.ndarray, vec: np.ndarray
-             ) -> tuple[np.ndarray, np.ndarray, float]:
-        out = [self.branch(U, complex(lp), vec[:, i]) for i, lp in enumerate(lam_pred)]
-        lam = np.array([o[0] for o in out])
-        V = np.column_stack([o[1] for o in out])
-        worst = float(np.max(1.0 - np.diag(_mac(vec, V))))
-        return lam, V, worst
-
-
-def _predict(hist: list[tuple[float, np.ndarray]], U: float) -> np.ndarray:
-    if len(hist) < 2:
-        return hist[-1][1]
-    (U0, l0), (U1, l1) = hist[-2], hist[-1]
-    return l1 + (l1 - l0) * (U - U1) / (U1 - U0) if U1 != U0 else l1
-
-
-def _advance(solver: _SS | _PK, hist: list[tuple[float, np.ndarray]], vec: np.ndarray,
-             U: float, depth: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """Track all branches from the last speed of ``hist`` to U (halving the step if needed)."""
-    lam, V, worst = solver.step(U, _predict(hist, U), vec)
-    if worst > 0.5 and depth < 6:
-        mid = 0.5 * (hist[-1][0] + U)
-        lam_m, V_m = _advance(solver, hist, vec, mid, depth + 1)
-        sub = [*hist[-1:], (mid, lam_m)]
-        lam, V = _advance(solver, sub, V_m, U, depth + 1)
-    return lam, V
-
-
 def _speeds(speeds: Any, n_speeds: int) -> np.ndarray:
     arr = finite_array("speeds", speeds, ndim=1, min_value=0.0)
     if arr.size == 2:
@@ -322,18 +226,12 @@ def flutter(
     U = _speeds(speeds, n_speeds)
     k = mode_count(modes, n_modes)
     am = aero_modal(modes, aero, k, modal_alpha(modes, damping, k), root=False)
-    solver: _SS | _PK = _SS(am) if method == "ss" else _PK(am)
+    solver: _SS | _PK = _SS(am, float(U[-1])) if method == "ss" else _PK(am)
     # start: branch i is the in-vacuo mode i (modal part e_i, λ = iω_i)
-    lam, V, _ = solver.step(U[0], 1j * am.omega, np.eye(k, dtype=complex))
-    hist = [(float(U[0]), lam)]
-    lams, vecs = [lam], [V]
-    for Ui in U[1:]:
-        lam, V = _advance(solver, hist, V, float(Ui))
-        hist.append((float(Ui), lam))
-        lams.append(lam)
-        vecs.append(V)
-    L = np.array(lams)
-    return _crossing(solver, U, L, vecs, method, modes)
+    first, V0 = solver.track([(float(U[0]), 1j * am.omega)], np.eye(k, dtype=complex),
+                             U[:1], halve=False)
+    lams, vecs = solver.track([(float(U[0]), first[0])], V0[0], U[1:])
+    return _crossing(solver, U, np.array(first + lams), V0 + vecs, method, modes)
 
 
 def _crossing(solver: _SS | _PK, U: np.ndarray, L: np.ndarray, vecs: list[np.ndarray],
@@ -354,12 +252,20 @@ def _crossing(solver: _SS | _PK, U: np.ndarray, L: np.ndarray, vecs: list[np.nda
         return FlutterResult(np.nan, np.nan, 0, U, L, method, None,
                              f"no flutter below U = {U[-1]:.6g} m/s", modes)
     _, j, i = best
-    ref_lam, ref_vec = L[j], vecs[j]
-    hist0 = [(float(U[max(j - 1, 0)]), L[max(j - 1, 0)]), (float(U[j]), ref_lam)]
+    # p-k branches iterate independently: only branch i is followed inside the bracket
+    sub: Any = [i] if solver.independent else slice(None)
+    at = 0 if solver.independent else i
+    hist0 = [(float(U[j - 1]), L[j - 1][sub])] if j > 0 else []
+    hist0.append((float(U[j]), L[j][sub]))
+    ref_vec = vecs[j][:, sub]
+    # the bracket's ends are tracked speeds already
+    memo = {float(U[m]): (complex(L[m, i]), vecs[m][:, i]) for m in (j, j + 1)}
 
     def branch_at(u: float) -> tuple[complex, np.ndarray]:
-        lam, V = _advance(solver, hist0[-1:] if j == 0 else hist0, ref_vec, u)
-        return complex(lam[i]), V[:, i]
+        if u not in memo:
+            lam, V = solver.track(hist0, ref_vec, np.array([u]))
+            memo[u] = complex(lam[0][at]), V[0][:, at]
+        return memo[u]
 
     f: Callable[[float], float] = lambda u: branch_at(u)[0].real  # noqa: E731
     lo, hi = float(U[j]), float(U[j + 1])
