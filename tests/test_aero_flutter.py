@@ -146,7 +146,8 @@ def test_pk_eigenvalues_are_fixed_points_of_the_exact_flutter_matrix():
     md = _modes(20, 6)
     r = wingss.flutter(md, None, AERO, (100.0, 160.0), method="pk", n_speeds=9)
     am = aero_modal(md, AERO, 6, root=False)
-    worst = max(_pk_residual(am, U, p) for U, row in zip(r.speeds, r.eigenvalues) for p in row)
+    worst = max(_pk_residual(am, U, p)
+                for U, row in zip(r.speeds, r.eigenvalues, strict=True) for p in row)
     assert worst < 1e-9
     assert _pk_residual(am, r.speed, 1j * r.frequency) < 1e-6  # U_F to 1e-7 by brentq
 

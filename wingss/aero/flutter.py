@@ -12,9 +12,8 @@ Two methods, one result (:class:`FlutterResult`):
   at each speed each branch iterates p from the quadratic eigenproblem with the
   aerodynamics frozen at k = |ω|·b/U (ω the fixed point Im p, or the secant on Im p(ω) − ω)
   until |Im p − ω| <= 1e-10·max(|p|, 1), the branches of a speed together. Exact at zero
-  damping, so its
-  flutter point is that of Theodorsen's theory itself; the state-space point differs by the
-  error of the rational approximation (Jones: |ΔC| <= 0.015).
+  damping, so its flutter point is that of Theodorsen's theory itself; the state-space
+  point differs by the error of the rational approximation (Jones: |ΔC| <= 0.015).
 
 The tracking is :mod:`wingss.aero.branches` (eigenvalues only where they settle the
 choice, ``eig`` where not). The flutter point is the lowest speed where a branch's real
