@@ -145,9 +145,13 @@ class _SS:
         return _null_vectors(T.reshape(m, k, k, k), np.broadcast_to(b, (m, k, k)), scale)
 
     def track(self, hist: list[tuple[float, np.ndarray]], vec: np.ndarray,
-              speeds: np.ndarray, halve: bool = True
+              speeds: np.ndarray, start: bool = False
               ) -> tuple[list[np.ndarray], list[np.ndarray]]:
-        """Follow the branches from ``hist`` over ``speeds`` (eigenvalues in batches)."""
+        """Follow the branches from ``hist`` over ``speeds`` (eigenvalues in batches).
+
+        ``start``: the first speed is the start from ``hist`` = the in-vacuo modes (its
+        match is not checked for a step to halve).
+        """
         speeds = np.asarray(speeds, float)
         lams: list[np.ndarray] = []
         vecs: list[np.ndarray] = []
@@ -159,57 +163,63 @@ class _SS:
             keep = ev.imag >= -1e-9 * np.maximum(np.abs(ev), 1.0)
             t = 0
             while t < Us.size:
+                first = start and not lams
                 n_ok = self._batch(A[t:], ev[t:], keep[t:], Us[t:], h, vec, lams, vecs,
-                                   halve) if self.fast else 0
+                                   first) if self.fast else 0
                 t += n_ok
                 vec = vecs[-1] if n_ok else vec
                 if t < Us.size:  # not settled by the eigenvalues: the rule with eig
                     U = float(Us[t])
-                    if halve:
-                        lam, vec = _advance(self, h, vec, U)
-                    else:
+                    first = start and not lams
+                    if first:
                         lam, vec, _ = self.step(U, _predict(h, U), vec)
+                    else:
+                        lam, vec = _advance(self, h, vec, U)
                     lams.append(lam)
                     vecs.append(vec)
-                    h[:] = [*h[-1:], (U, lam)]
+                    h[:] = [(U, lam)] if first else [*h[-1:], (U, lam)]
                     t += 1
         return lams, vecs
 
     def _batch(self, A: np.ndarray, ev: np.ndarray, keep: np.ndarray, speeds: np.ndarray,
                h: list[tuple[float, np.ndarray]], vec: np.ndarray, lams: list[np.ndarray],
-               vecs: list[np.ndarray], halve: bool) -> int:
+               vecs: list[np.ndarray], first: bool) -> int:
         """Speeds of a batch settled by the nearest eigenvalues; appends them, returns count."""
         k = self.am.k
         r = np.arange(k)
         cand = np.where(keep, ev, np.inf)  # the kept eigenvalues (Im >= 0)
         (U0, l0), (U1, l1) = (h[-2] if len(h) > 1 else h[-1]), h[-1]
-        L, D1, D2 = [], [], []
+        L, D1, D2, P = [], [], [], []
         for t, U in enumerate(speeds):  # each branch's nearest kept eigenvalue
             pred = l1 + (l1 - l0) * ((U - U1) / (U1 - U0)) if U1 != U0 else l1
             d = np.abs(cand[t] - pred[:, None])
             j = d.argmin(axis=1)
             if len(set(j.tolist())) < k:
                 break
-            scale = np.maximum(np.abs(pred), 1e-12)
-            D1.append(d[r, j] / scale)
+            P.append(pred)
+            D1.append(d[r, j])
             d[r, j] = np.inf
-            D2.append(d.min(axis=1) / scale)
+            D2.append(d.min(axis=1))
             L.append(ev[t, j])
             (U0, l0), (U1, l1) = (U1, l1), (float(U), L[-1])
         m = len(L)
         if not m:
             return 0
         lam = np.array(L)
+        scale = np.maximum(np.abs(np.array(P)), 1e-12)
         V, ok = self._vectors(A[:m], lam, vec.T)  # (m, k, k): speed, branch, modal part
         prev = np.concatenate([vec.T[None], V[:-1]])
-        c = 1.0 - _mac_pairs(prev, V) + np.array(D1)
-        good = ok & (c < np.array(D2)) & ((c <= 0.5) if halve else True)
+        c = 1.0 - _mac_pairs(prev, V) + np.array(D1) / scale
+        limit = np.full((m, 1), 0.5)  # a dearer match halves the step (_advance)
+        limit[0] = np.inf if first else 0.5
+        good = ok & (c < np.array(D2) / scale) & (c <= limit)
         bad = np.flatnonzero(~np.all(good, axis=1))
         m = int(bad[0]) if bad.size else m
         for t in range(m):
             lams.append(lam[t])
             vecs.append(V[t].T)
-            h[:] = [*h[-1:], (float(speeds[t]), lam[t])]
+            h[:] = [(float(speeds[t]), lam[t])] if first and not t else \
+                [*h[-1:], (float(speeds[t]), lam[t])]
         return m
 
 
@@ -316,16 +326,18 @@ class _PK:
         return lam, V.T, worst
 
     def track(self, hist: list[tuple[float, np.ndarray]], vec: np.ndarray,
-              speeds: np.ndarray, halve: bool = True
+              speeds: np.ndarray, start: bool = False
               ) -> tuple[list[np.ndarray], list[np.ndarray]]:
+        """Follow the branches from ``hist`` over ``speeds`` (``start`` as :meth:`_SS.track`)."""
         lams: list[np.ndarray] = []
         vecs: list[np.ndarray] = []
         h = list(hist[-2:])
         for U in np.asarray(speeds, float):
-            if halve:
-                lam, vec = _advance(self, h, vec, float(U))
-            else:
+            if start and not lams:
                 lam, vec, _ = self.step(float(U), _predict(h, float(U)), vec)
+                h = []
+            else:
+                lam, vec = _advance(self, h, vec, float(U))
             lams.append(lam)
             vecs.append(vec)
             h = [*h[-1:], (float(U), lam)]

@@ -227,10 +227,9 @@ def flutter(
     am = aero_modal(modes, aero, k, modal_alpha(modes, damping, k), root=False)
     solver: _SS | _PK = _SS(am, float(U[-1])) if method == "ss" else _PK(am)
     # start: branch i is the in-vacuo mode i (modal part e_i, λ = iω_i)
-    first, V0 = solver.track([(float(U[0]), 1j * am.omega)], np.eye(k, dtype=complex),
-                             U[:1], halve=False)
-    lams, vecs = solver.track([(float(U[0]), first[0])], V0[0], U[1:])
-    return _crossing(solver, U, np.array(first + lams), V0 + vecs, method, modes)
+    lams, vecs = solver.track([(float(U[0]), 1j * am.omega)], np.eye(k, dtype=complex), U,
+                              start=True)
+    return _crossing(solver, U, np.array(lams), vecs, method, modes)
 
 
 def _crossing(solver: _SS | _PK, U: np.ndarray, L: np.ndarray, vecs: list[np.ndarray],
