@@ -155,10 +155,12 @@ class FlutterResult:
             ax_g.plot([self.speed], [0.0], "ko")
             ax_f.plot([self.speed], [self.frequency], "ko")
         ax_g.set_ylabel("damping ratio ζ")
-        ax_f.set_ylabel("frequency [rad/s]")
-        ax_f.set_xlabel("speed [m/s]")
+        ax_f.set_ylabel("frequency ω (rad/s)")
+        ax_f.set_xlabel("airspeed U (m/s)")
         ax_g.set_title(self.message)
-        ax_g.legend(fontsize="small")
+        # beside the axes: inside, it hides the branches where they cross zero
+        ax_g.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                    borderaxespad=0.0)
         return [ax_g, ax_f]
 
 

@@ -115,8 +115,12 @@ def flutter_figure(a: Analysis, fl: FlutterResult) -> Any:
             ax.axvline(ud, color="0.4", ls="--", lw=0.8)
         axes[0].annotate("divergence", (ud, axes[0].get_ylim()[1]), ha="right", va="top",
                          fontsize="small", color="0.3")
-    if not a.units.nondimensional:
-        axes[1].set_xlabel("speed [m/s]")
+    if a.units.nondimensional:  # the wing's own units: no unit to name
+        axes[1].set_xlabel("airspeed U")
+        axes[1].set_ylabel("frequency ω")
+    else:
+        axes[1].set_xlabel(f"airspeed U ({_speed_unit(a)})")
+        axes[1].set_ylabel(f"frequency ω ({a.units.frequency})")
     fig.suptitle(f"{a.name}: V-g and V-f ({fl.method})", fontsize="medium")
     return fig
 
@@ -136,7 +140,7 @@ def shape_figure(a: Analysis, fl: FlutterResult) -> Any:
     ax.plot(x, b * tw.real / ref, "C1-", label="twist × semichord (real)")
     ax.plot(x, b * tw.imag / ref, "C1:", label="twist × semichord (imaginary)")
     ax.axhline(0.0, color="k", lw=0.6)
-    ax.set_xlabel("span x" + ("" if a.units.nondimensional else " [m]"))
+    ax.set_xlabel("span x" + ("" if a.units.nondimensional else " (m)"))
     ax.set_ylabel("amplitude / max |v|")
     ax.set_title(f"Flutter mode at U = {fl.speed:.4g} {_speed_unit(a)}, "
                  f"ω = {fl.frequency:.4g} {a.units.frequency}")
@@ -171,7 +175,8 @@ def _gust_part(a: Analysis, w: Page, ss: FlutterResult) -> None:
             for i, o in enumerate(turb.outputs)]
     sigma, scale = TURBULENCE
     w.add(f"### Gusts and turbulence at {GUST_FRACTION:g} of the {name} speed (U = {U:.4g} "
-          f"m/s, below the first instability)\n\nDiscrete 1-cos vertical gusts of lengths {GUST_LENGTHS[0]:g}–"
+          f"m/s, below the first instability)\n\nDiscrete 1-cos vertical gusts of lengths "
+          f"{GUST_LENGTHS[0]:g}–"
           f"{GUST_LENGTHS[-1]:g} m with the CS-25.341(a) design velocity (reference 17.07 m/s, "
           "scaled by (H/107 m)^(1/6)), uniform over the span, through Küssner's lag; "
           f"continuous von Kármán turbulence of σ_w = {sigma:g} m/s and L = {scale:g} m. "
