@@ -30,8 +30,8 @@ import numpy as np
 from numpy.lib.stride_tricks import sliding_window_view
 from scipy.linalg.blas import dgemm
 
-__all__ = ["phi_functions", "block_length", "padded_length", "modal_recursion", "TAYLOR",
-           "CHUNK"]
+__all__ = ["phi_functions", "block_length", "padded_length", "modal_recursion", "gemm_add",
+           "TAYLOR", "CHUNK"]
 
 #: Taylor terms of φ2 for a scaled matrix of norm <= 1/2 (remainder < 1e-17)
 TAYLOR = 14
@@ -234,11 +234,26 @@ def modal_recursion(w: np.ndarray, alpha: np.ndarray, h: float, b: np.ndarray,
         cols = slice(c * per * L, (c + 1) * per * L)
         for (y, _, _), C, M in zip(targets, Cs, mats, strict=True):
             np.matmul(buf, M, out=sig)
-            yc = y[:, cols]
-            r = dgemm(1.0, C.T, sig.reshape(k, per * L).T, beta=1.0, c=yc,
-                      overwrite_c=True, trans_a=True, trans_b=True)
-            if not np.may_share_memory(r, yc):  # BLAS made a copy after all
-                yc[...] = r
+            gemm_add(y[:, cols], C, sig.reshape(k, per * L))
+
+
+def gemm_add(y: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
+    """y += a @ b in place (y (m, n) float, a (m, k), b (k, n)).
+
+    By BLAS dgemm without a temporary when y is Fortran-contiguous (a C-contiguous a or b
+    passed transposed, not copied), else by numpy.
+    """
+    if not (y.size and a.size):
+        return
+    if not y.flags.f_contiguous:
+        y += a @ b
+        return
+    ta = bool(a.flags.c_contiguous and not a.flags.f_contiguous)
+    tb = bool(b.flags.c_contiguous and not b.flags.f_contiguous)
+    r = dgemm(1.0, a.T if ta else a, b.T if tb else b, beta=1.0, c=y, overwrite_c=True,
+              trans_a=ta, trans_b=tb)
+    if not np.may_share_memory(r, y):  # BLAS made a copy after all
+        y[...] = r
 
 
 def _block_states(FL: np.ndarray, e: np.ndarray) -> np.ndarray:

@@ -21,8 +21,9 @@ from .._validate import WingssValueError, finite_array, non_negative
 from ..modal.damping import Damping
 from ..modal.modes import Modes
 from .modal_map import modal_map
+from .recursion import gemm_add
 from .signals import LoadSpec
-from .time import gemm_add, poles, time_data
+from .time import poles, time_data
 
 __all__ = ["sine_response"]
 

@@ -18,7 +18,6 @@ from math import factorial
 
 import control as ct
 import numpy as np
-from scipy.linalg.blas import dgemm
 from scipy.signal import lfilter
 
 from .._limits import check_sample_count, guard_memory
@@ -26,10 +25,10 @@ from .._validate import WingssValueError, finite_array
 from ..modal.damping import Damping
 from ..modal.modes import Modes
 from .modal_map import ModalMap, modal_map
-from .recursion import TAYLOR, modal_recursion, padded_length
+from .recursion import TAYLOR, gemm_add, modal_recursion, padded_length
 from .signals import LoadSpec
 
-__all__ = ["modal_time_response", "poles", "time_data", "gemm_add"]
+__all__ = ["modal_time_response", "poles", "time_data"]
 
 
 def poles(w: np.ndarray, alpha: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -173,22 +172,6 @@ def modal_time_response(
         y[acc] += y_acc
     y = y[:, :len(t)]
     return time_data(t, y, u, mp, "Modal response")
-
-
-def gemm_add(y: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
-    """y += a @ b in place (y (m, n) float, a (m, k), b (k, n)): by BLAS dgemm without a
-    temporary when y is Fortran- or C-contiguous (then as yᵀ += bᵀ aᵀ), else by numpy."""
-    if not (y.size and a.size):
-        return
-    if not y.flags.f_contiguous and y.flags.c_contiguous:
-        gemm_add(y.T, b.T, a.T)
-    elif y.flags.f_contiguous:
-        r = dgemm(1.0, np.asfortranarray(a), np.asfortranarray(b), beta=1.0, c=y,
-                  overwrite_c=True)
-        if not np.may_share_memory(r, y):  # BLAS made a copy after all
-            y[...] = r
-    else:
-        y += a @ b
 
 
 def time_data(t: np.ndarray, y: np.ndarray, u: np.ndarray, mp: ModalMap, title: str

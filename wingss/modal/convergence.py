@@ -58,7 +58,8 @@ def discretize(
     n_modes : int
         Number of frequencies the automatic mesh must converge.
     sparse : bool, optional
-        Store M and K as scipy.sparse CSR arrays; default: above 2000 DOFs.
+        Store M and K as scipy.sparse CSR arrays; default: above
+        :data:`~wingss.structure.beam.SPARSE_DOFS` = 400 DOFs (200 elements).
 
     Returns
     -------

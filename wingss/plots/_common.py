@@ -79,11 +79,16 @@ def _paren(unit: str | None) -> str:
     return f"({NONDIM})" if unit is None else f"({unit})"
 
 
+def _cyclic_unit(time: str) -> str:
+    """The unit of a cyclic frequency for a time unit: Hz for seconds, else 1/time."""
+    return "Hz" if time == "s" else f"1/{time}"
+
+
 def _freq_label(u: dict[str, str | None], symbol: str = r"\omega", hz: bool = False) -> str:
     if hz:
         if u["time"] is None:
             return rf"frequency $f = \omega/2\pi$, $f\,L^2\sqrt{{m/EI}}$ ({NONDIM})"
-        unit = "Hz" if u["time"] == "s" else f"1/{u['time']}"
+        unit = _cyclic_unit(u["time"])
         return rf"frequency $f = \omega/2\pi$ ({unit})"
     if u["time"] is None:
         return rf"frequency ${symbol}\,L^2\sqrt{{m/EI}}$ ({NONDIM})"

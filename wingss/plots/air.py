@@ -18,7 +18,7 @@ from matplotlib.figure import Figure
 
 from .._validate import WingssTypeError, WingssValueError, _show
 from ..aero.gust import GustSweep, Turbulence
-from ._common import _names, _paren, _signal, _unit_of, _units
+from ._common import _cyclic_unit, _names, _paren, _signal, _unit_of, _units
 
 __all__ = ["plot_gust_sweep", "plot_turbulence"]
 
@@ -160,7 +160,7 @@ def plot_turbulence(
     fig, panels = _panels(axes, len(names))
     t = u["time"]
     per_freq = "rad/time" if t is None else f"rad/{t}"
-    hz = "(1/time)" if t is None else ("Hz" if t == "s" else f"1/{t}")
+    hz = "(1/time)" if t is None else _cyclic_unit(t)
     keep = result.omega > 0  # log axes
     for ax, name in zip(panels, names, strict=True):
         c = result.outputs.index(name)

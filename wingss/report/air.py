@@ -25,8 +25,8 @@ from ..plots.air import plot_gust_sweep, plot_turbulence
 from ._common import Options, Page
 from .markdown import table
 
-__all__ = ["air_section", "flutter_command", "flutter_doc", "flutter_text", "flutter_figure",
-           "gust_results", "shape_figure"]
+__all__ = ["air_section", "first_instability", "flutter_command", "flutter_doc",
+           "flutter_text", "flutter_figure", "gust_results", "shape_figure"]
 
 #: the gust and turbulence responses are shown at this fraction of the first instability
 #: speed (flutter or divergence, whichever is lower)
@@ -74,6 +74,16 @@ def flutter_doc(a: Analysis, fl: FlutterResult) -> dict[str, Any]:
             "speed_unit": _speed_unit(a), "frequency_unit": a.units.frequency}
 
 
+def first_instability(fl: FlutterResult, divergence: float) -> tuple[str, float] | None:
+    """``("flutter", U_F)`` or ``("divergence", U_D)``, whichever comes first; None when
+    no flutter was found and divergence (if any) lies past the top of the search."""
+    if fl.found and not divergence < fl.speed:
+        return "flutter", fl.speed
+    if fl.found or divergence <= fl.speeds[-1]:
+        return "divergence", divergence
+    return None
+
+
 def flutter_text(a: Analysis, fl: FlutterResult) -> str:
     """The lines ``wingss flutter`` prints."""
     u = _speed_unit(a)
@@ -93,15 +103,15 @@ def flutter_text(a: Analysis, fl: FlutterResult) -> str:
     ud = a.divergence_speed
     lines.append(f"divergence speed   U_D = {ud:.6g} {u}" if np.isfinite(ud)
                  else "no divergence (the elastic axis is ahead of the aerodynamic centre)")
-    top = float(fl.speeds[-1])
-    if fl.found and not ud < fl.speed:
+    first = first_instability(fl, ud)
+    if first is None:  # flutter was searched only up to the top: beyond it nothing is known
+        lines.append(f"first instability  none below U = {float(fl.speeds[-1]):.6g} {u} "
+                     "(the top of the flutter search)")
+    elif first[0] == "flutter":
         lines.append(f"first instability  flutter at U_F = {fl.speed:.6g} {u}")
-    elif ud <= top or fl.found:
+    else:
         lines.append(f"first instability  divergence at U_D = {ud:.6g} {u}"
                      + (", below the flutter speed" if fl.found else ""))
-    else:  # flutter was searched only up to top: beyond it nothing is known
-        lines.append(f"first instability  none below U = {top:.6g} {u} (the top of the "
-                     "flutter search)")
     return "\n".join([head, *lines])
 
 
@@ -162,9 +172,7 @@ def gust_results(a: Analysis, speed: float) -> tuple[GustSweep, Turbulence, list
 
 
 def _gust_part(a: Analysis, w: Page, ss: FlutterResult) -> None:
-    ud = a.divergence_speed
-    first, name = ((ud, "divergence") if np.isfinite(ud) and ud < ss.speed
-                   else (ss.speed, "flutter"))
+    name, first = first_instability(ss, a.divergence_speed) or ("flutter", ss.speed)
     U = GUST_FRACTION * first
     sweep, turb, outs = gust_results(a, U)
     units = {"length": "m", "time": "s", "force": "N"}
